@@ -1,0 +1,85 @@
+# fbvv — verification and validation harness for cohesive CFD-DEM.
+cmake_minimum_required(VERSION 3.25)
+project(fbvv VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FBVV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FBVV_BUILD_TESTS "Build the GoogleTest unit tests" ON)
+option(FBVV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
+find_package(toml11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(FBVV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Provenance: the commit and the flags are baked into the binary so every result
+# file says which code produced it.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE FBVV_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE FBVV_GIT_DIRTY OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT FBVV_GIT_COMMIT)
+  set(FBVV_GIT_COMMIT "unknown")
+elseif(FBVV_GIT_DIRTY)
+  set(FBVV_GIT_COMMIT "${FBVV_GIT_COMMIT}-dirty")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(FBVV_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
+if(FBVV_SANITIZE)
+  string(APPEND FBVV_CXX_FLAGS " -fsanitize=address,undefined")
+endif()
+configure_file(cmake/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/fbvv/build_info.hpp @ONLY)
+
+include(cmake/modules.cmake)
+
+# Results schema: read and written by the solver, the report and the gate. It depends
+# on nothing of the solver, so a report or a gate can run on anyone's results.
+fbvv_library(results DIR results DEPS nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto)
+
+# The solver, one library per module (layering is enforced by the link graph).
+fbvv_library(core     DIR solver/core     DEPS Eigen3::Eigen fmt::fmt)
+fbvv_library(io       DIR solver/io       DEPS fbvv_core fbvv_contact fbvv_results toml11::toml11)
+fbvv_library(contact  DIR solver/contact  DEPS fbvv_core)
+fbvv_library(dem      DIR solver/dem      DEPS fbvv_core fbvv_contact OpenMP::OpenMP_CXX)
+fbvv_library(analysis DIR solver/analysis DEPS fbvv_core GSL::gsl)
+fbvv_library(fluid    DIR solver/fluid    DEPS fbvv_core)
+fbvv_library(coupling DIR solver/coupling DEPS fbvv_core fbvv_fluid fbvv_dem)
+fbvv_library(sim      DIR solver/sim      DEPS fbvv_io fbvv_dem fbvv_analysis fbvv_coupling fbvv_results)
+
+# Report and gate: results files in, figures/pages/verdicts out. No solver link.
+fbvv_library(report   DIR reports         DEPS fbvv_results fmt::fmt toml11::toml11)
+
+# Verification cases self-register; an OBJECT library keeps every registrar linked.
+file(GLOB_RECURSE FBVV_VERIFICATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/*.cpp)
+add_library(fbvv_verification OBJECT ${FBVV_VERIFICATION_SOURCES})
+target_link_libraries(fbvv_verification PUBLIC fbvv_sim fbvv_results GSL::gsl SUNDIALS::cvode SUNDIALS::nvecserial)
+target_include_directories(fbvv_verification PUBLIC ${CMAKE_SOURCE_DIR})
+
+file(GLOB FBVV_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+add_executable(fbvv ${FBVV_APP_SOURCES})
+target_link_libraries(fbvv PRIVATE fbvv_verification fbvv_sim fbvv_report CLI11::CLI11 fmt::fmt)
+
+enable_testing()
+include(cmake/tests.cmake)
+
+if(FBVV_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

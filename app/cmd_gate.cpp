@@ -1,0 +1,90 @@
+// `fbvv gate`: accept or reject a results folder against the committed baseline, or
+// record it as the new baseline (docs/gating.md).
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "app/commands.hpp"
+#include "reports/acceptance.hpp"
+#include "reports/baseline.hpp"
+#include "reports/escape.hpp"
+#include "reports/gate.hpp"
+#include "solver/core/error.hpp"
+
+namespace fbvv::app {
+namespace {
+
+struct GateOptions {
+  std::filesystem::path baseline;
+  std::filesystem::path results_dir = "results";
+  std::filesystem::path acceptance;
+  bool update_baseline = false;
+  bool force = false;
+};
+
+int update_baseline(const GateOptions& o, const std::vector<results::CaseResult>& candidate) {
+  const auto blockers = report::baseline_blockers(candidate);
+  if (!blockers.empty()) {
+    fmt::print("{} metric(s) of the candidate fail:\n", blockers.size());
+    for (const auto& b : blockers) fmt::print("  {}\n", b);
+    if (!o.force) {
+      fmt::print("baseline NOT updated (use --force to record failing results)\n");
+      return exit_failed;
+    }
+    fmt::print("--force: recording them anyway\n");
+  }
+  report::Baseline before;
+  const bool existed = std::filesystem::exists(o.baseline);
+  if (existed) before = report::read_baseline(o.baseline);
+  const report::Baseline after = report::baseline_from(candidate);
+  fmt::print("{} {}:\n", existed ? "updating baseline" : "creating baseline",
+             report::terminal_safe(o.baseline.string()));
+  fmt::print("{}", report::format_baseline_diff(before, after));
+  report::write_baseline(after, o.baseline);
+  fmt::print("baseline written: {} metrics\n", after.metrics.size());
+  return exit_ok;
+}
+
+}  // namespace
+
+CommandBody register_gate(CLI::App& app) {
+  auto o = std::make_shared<GateOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "gate",
+      "Accept or reject a results folder against a baseline: every metric must pass its "
+      "own check, be present, be finite and stay within the acceptance tolerance of its "
+      "baseline value. --update-baseline records the results as the new baseline and "
+      "prints what changed.\n"
+      "Exit codes: 0 accepted (or baseline written), 1 rejected (or refused to record "
+      "failing results), 2 bad input.");
+  sub->add_option("--baseline", o->baseline, "baseline file (JSON, fbvv-baseline/1)")->required();
+  sub->add_option("-i,--input", o->results_dir, "results folder of the candidate")
+      ->capture_default_str();
+  sub->add_option("--acceptance", o->acceptance,
+                  "acceptance file (TOML): tolerances and ignore rules per metric pattern; "
+                  "default tol_rel = 1e-6, tol_abs = 0");
+  sub->add_flag("--update-baseline", o->update_baseline,
+                "write the candidate as the new baseline (atomically) and print the diff");
+  sub->add_flag("--force", o->force,
+                "with --update-baseline: record the candidate even if some metric fails");
+  return [o]() {
+    if (o->force && !o->update_baseline)
+      throw InputError("--force is only meaningful with --update-baseline");
+    const report::Acceptance acceptance =
+        o->acceptance.empty() ? report::Acceptance{} : report::read_acceptance(o->acceptance);
+    const auto candidate = report::load_candidate(o->results_dir);
+    if (o->update_baseline) return update_baseline(*o, candidate);
+    const report::Baseline baseline = report::read_baseline(o->baseline);
+    fmt::print("gate: {} against baseline {} (created {})\n",
+               report::terminal_safe(o->results_dir.string()),
+               report::terminal_safe(o->baseline.string()),
+               report::terminal_safe(baseline.created_utc));
+    const report::GateResult g = report::run_gate(baseline, candidate, acceptance);
+    fmt::print("{}", report::format_gate_report(g));
+    return g.accepted() ? exit_ok : exit_failed;
+  };
+}
+
+}  // namespace fbvv::app

@@ -1,0 +1,49 @@
+// `fbvv run CASE.toml`: runs one simulation case file.
+#include <fmt/core.h>
+
+#include "app/commands.hpp"
+#include "solver/io/case_file.hpp"
+#include "solver/sim/run_case.hpp"
+
+namespace fbvv::app {
+namespace {
+
+struct RunCommandOptions {
+  std::string case_file;
+  std::string output;
+  bool quiet = false;
+  bool snapshots = false;
+  bool check = false;
+};
+
+int run_command(const RunCommandOptions& o) {
+  const io::Case c = io::load_case_file(o.case_file);
+  if (o.check) {
+    fmt::print("{}: valid case '{}'\n", o.case_file, c.name);
+    return exit_ok;
+  }
+  const std::string out = o.output.empty() ? "results/run/" + c.name : o.output;
+  sim::RunOptions ro;
+  ro.progress = !o.quiet;
+  ro.write_snapshots = o.snapshots;
+  const auto r = sim::run_case(c, out, ro);
+  fmt::print("run '{}' finished in {:.2f} s; results in {}\n", c.name, r.wall_time_s, out);
+  return exit_ok;
+}
+
+}  // namespace
+
+CommandBody register_run(CLI::App& app) {
+  auto opts = std::make_shared<RunCommandOptions>();
+  auto* sub = app.add_subcommand(
+      "run", "Run one simulation from a TOML case file (format: docs/case-format.md).");
+  sub->add_option("case", opts->case_file, "case file (.toml)")->required();
+  sub->add_option("-o,--output", opts->output,
+                  "result folder (default results/run/<case name>); written atomically");
+  sub->add_flag("-q,--quiet", opts->quiet, "no progress line");
+  sub->add_flag("--snapshots", opts->snapshots, "write VTK particle snapshots at output_interval");
+  sub->add_flag("--check", opts->check, "only load and validate the case file");
+  return [opts] { return run_command(*opts); };
+}
+
+}  // namespace fbvv::app

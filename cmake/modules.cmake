@@ -1,0 +1,16 @@
+# fbvv_library(<name> DIR <folder> DEPS <targets...>)
+# One static library per folder: every .cpp directly in <folder> (and its
+# subfolders). A folder without sources yet becomes an INTERFACE library.
+function(fbvv_library name)
+  cmake_parse_arguments(ARG "" "DIR" "DEPS" ${ARGN})
+  file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${ARG_DIR}/*.cpp)
+  if(_src)
+    add_library(fbvv_${name} STATIC ${_src})
+    target_include_directories(fbvv_${name} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+    target_link_libraries(fbvv_${name} PUBLIC ${ARG_DEPS})
+  else()
+    add_library(fbvv_${name} INTERFACE)
+    target_include_directories(fbvv_${name} INTERFACE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+    target_link_libraries(fbvv_${name} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()

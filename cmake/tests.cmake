@@ -1,0 +1,42 @@
+# Unit tests: one GoogleTest executable per solver module, from tests/<path>/,
+# each test labelled `unit`. Verification cases: one CTest test per file in
+# verification/, labelled `verification`, run through `fbvv verify --only`.
+if(FBVV_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  set(FBVV_TEST_MODULES
+      results:results
+      solver/core:core solver/io:io solver/contact:contact solver/dem:dem
+      solver/analysis:analysis solver/fluid:fluid solver/coupling:coupling solver/sim:sim
+      reports:report app:app)
+  foreach(pair IN LISTS FBVV_TEST_MODULES)
+    string(REPLACE ":" ";" parts ${pair})
+    list(GET parts 0 dir)
+    list(GET parts 1 lib)
+    file(GLOB_RECURSE _tsrc CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${dir}/*.cpp)
+    if(NOT _tsrc)
+      continue()
+    endif()
+    set(exe test_${lib})
+    add_executable(${exe} ${_tsrc})
+    if(lib STREQUAL "app")
+      target_link_libraries(${exe} PRIVATE fbvv_sim fbvv_report GTest::gtest_main)
+      target_compile_definitions(${exe} PRIVATE FBVV_EXE="$<TARGET_FILE:fbvv>" FBVV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      add_dependencies(${exe} fbvv)
+    else()
+      target_link_libraries(${exe} PRIVATE fbvv_${lib} GTest::gtest_main GTest::gmock)
+      target_compile_definitions(${exe} PRIVATE FBVV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    endif()
+    gtest_discover_tests(${exe} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60
+                         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  endforeach()
+endif()
+
+file(GLOB FBVV_VERIFICATION_CASES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/cases/*.cpp)
+foreach(src IN LISTS FBVV_VERIFICATION_CASES)
+  get_filename_component(stem ${src} NAME_WE)
+  string(REPLACE "_" "-" case_id ${stem})
+  add_test(NAME verification.${case_id}
+           COMMAND fbvv verify --only ${case_id} -o ${CMAKE_BINARY_DIR}/results/verification)
+  set_tests_properties(verification.${case_id} PROPERTIES LABELS verification TIMEOUT 300)
+endforeach()

@@ -1,0 +1,143 @@
+// The gate's acceptance file (see acceptance.hpp).
+#include "reports/acceptance.hpp"
+
+#include <fnmatch.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <toml.hpp>
+
+#include "solver/core/error.hpp"
+
+namespace fbvv::report {
+namespace {
+
+using Value = toml::value;
+
+[[noreturn]] void fail_at(const std::string& message, const Value& v, const std::string& here) {
+  throw InputError(toml::format_error(message, v, here));
+}
+
+void only_keys(const Value& table, const std::string& where,
+               std::initializer_list<const char*> allowed) {
+  for (const auto& [key, v] : table.as_table()) {
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      fail_at("unknown key '" + key + "' in " + where + " (allowed: " + list + ")", v,
+              "unknown key");
+    }
+  }
+}
+
+double tolerance(const Value& table, const std::string& key, const std::string& where) {
+  const Value& v = table.at(key);
+  double x = 0.0;
+  if (v.is_floating())
+    x = v.as_floating();
+  else if (v.is_integer())
+    x = static_cast<double>(v.as_integer());
+  else
+    fail_at("key '" + key + "' in " + where + " must be a number", v, "not a number");
+  if (!std::isfinite(x) || x < 0.0)
+    fail_at("key '" + key + "' in " + where + " must be a finite number >= 0", v, "here");
+  return x;
+}
+
+}  // namespace
+
+double ResolvedTolerance::allowed(double baseline) const {
+  return std::max(tol_abs, tol_rel * std::abs(baseline));
+}
+
+bool glob_match(const std::string& pattern, const std::string& key) {
+  return ::fnmatch(pattern.c_str(), key.c_str(), 0) == 0;
+}
+
+ResolvedTolerance Acceptance::resolve(const std::string& key) const {
+  ResolvedTolerance r;
+  r.tol_abs = tol_abs;
+  r.tol_rel = tol_rel;
+  r.source = "defaults";
+  for (std::size_t i = 0; i < rules.size(); ++i) {
+    const auto& rule = rules[i];
+    if (!glob_match(rule.pattern, key)) continue;
+    if (rule.tol_abs) r.tol_abs = *rule.tol_abs;
+    if (rule.tol_rel) r.tol_rel = *rule.tol_rel;
+    r.ignore = rule.ignore;
+    r.note = rule.note;
+    r.source = "rule " + std::to_string(i + 1) + " (" + rule.pattern + ")";
+    break;
+  }
+  return r;
+}
+
+Acceptance parse_acceptance(const std::string& text, const std::string& name) {
+  Value root;
+  try {
+    std::istringstream in(text);
+    root = toml::parse(in, name);
+  } catch (const toml::exception& e) {
+    throw InputError(std::string(e.what()));
+  } catch (const std::exception& e) {
+    throw InputError(name + ": " + e.what());
+  }
+  Acceptance a;
+  try {
+    only_keys(root, "the acceptance file", {"defaults", "rule"});
+    if (root.contains("defaults")) {
+      const Value& d = root.at("defaults");
+      if (!d.is_table()) fail_at("'defaults' must be a table: [defaults]", d, "here");
+      only_keys(d, "[defaults]", {"tol_abs", "tol_rel"});
+      if (d.contains("tol_abs")) a.tol_abs = tolerance(d, "tol_abs", "[defaults]");
+      if (d.contains("tol_rel")) a.tol_rel = tolerance(d, "tol_rel", "[defaults]");
+    }
+    if (root.contains("rule")) {
+      const Value& rules = root.at("rule");
+      if (!rules.is_array()) fail_at("'rule' must be an array of tables: [[rule]]", rules, "here");
+      for (std::size_t i = 0; i < rules.as_array().size(); ++i) {
+        const Value& r = rules.as_array()[i];
+        const std::string where = "[[rule]] number " + std::to_string(i + 1);
+        if (!r.is_table()) fail_at(where + " must be a table", r, "here");
+        only_keys(r, where, {"pattern", "tol_abs", "tol_rel", "ignore", "note"});
+        AcceptanceRule rule;
+        if (!r.contains("pattern")) fail_at(where + " needs a key 'pattern'", r, "this rule");
+        const Value& p = r.at("pattern");
+        if (!p.is_string() || p.as_string().str.empty())
+          fail_at("key 'pattern' in " + where + " must be a non-empty string", p, "here");
+        rule.pattern = p.as_string().str;
+        if (r.contains("tol_abs")) rule.tol_abs = tolerance(r, "tol_abs", where);
+        if (r.contains("tol_rel")) rule.tol_rel = tolerance(r, "tol_rel", where);
+        if (r.contains("ignore")) {
+          const Value& ig = r.at("ignore");
+          if (!ig.is_boolean())
+            fail_at("key 'ignore' in " + where + " must be true or false", ig, "here");
+          rule.ignore = ig.as_boolean();
+        }
+        if (r.contains("note")) {
+          const Value& n = r.at("note");
+          if (!n.is_string()) fail_at("key 'note' in " + where + " must be a string", n, "here");
+          rule.note = n.as_string().str;
+        }
+        if (!rule.ignore && !rule.tol_abs && !rule.tol_rel)
+          fail_at(where + " sets nothing: give tol_abs, tol_rel or ignore = true", r, "this rule");
+        a.rules.push_back(std::move(rule));
+      }
+    }
+  } catch (const toml::exception& e) {
+    throw InputError(std::string(e.what()));
+  }
+  return a;
+}
+
+Acceptance read_acceptance(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot read the acceptance file '" + file.string() + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_acceptance(ss.str(), file.string());
+}
+
+}  // namespace fbvv::report

@@ -1,0 +1,232 @@
+// The acceptance gate (see gate.hpp).
+#include "reports/gate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "reports/escape.hpp"
+#include "reports/report_model.hpp"
+
+namespace fbvv::report {
+namespace {
+
+struct CandidateMetric {
+  const results::CaseResult* result;
+  const results::Metric* metric;
+};
+
+std::string num(std::optional<double> x) {
+  if (!x) return "-";
+  if (std::isnan(*x)) return "nan";
+  if (std::isinf(*x)) return *x > 0 ? "inf" : "-inf";
+  return fmt::format("{:.10g}", *x);
+}
+
+std::string change_abs(const GateRow& r) {
+  if (!r.baseline || !r.candidate) return "-";
+  return fmt::format("{:+.3g}", *r.candidate - *r.baseline);
+}
+
+std::string change_pct(const GateRow& r) {
+  if (!r.baseline || !r.candidate || *r.baseline == 0.0 || !std::isfinite(*r.baseline)) return "-";
+  return fmt::format("{:+.3g}%", 100.0 * (*r.candidate - *r.baseline) / std::abs(*r.baseline));
+}
+
+}  // namespace
+
+std::string to_string(GateStatus s) {
+  switch (s) {
+    case GateStatus::pass:
+      return "pass";
+    case GateStatus::fail:
+      return "FAIL";
+    case GateStatus::added:
+      return "new";
+    case GateStatus::ignored:
+      return "ignored";
+  }
+  return "FAIL";
+}
+
+GateResult run_gate(const Baseline& baseline, const std::vector<results::CaseResult>& candidate,
+                    const Acceptance& acceptance) {
+  GateResult g;
+  std::map<std::string, CandidateMetric> cand;
+  for (const auto& r : candidate) {
+    if (r.metrics.empty()) {
+      GateRow row;
+      row.key = r.suite + "/" + r.case_id + "/*";
+      row.status = GateStatus::fail;
+      row.reason = "the case reported no metric";
+      g.rows.push_back(std::move(row));
+    }
+    for (const auto& m : r.metrics) cand[metric_key(r, m)] = {&r, &m};
+  }
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : baseline.metrics) keys.push_back(k);
+  for (const auto& [k, v] : cand)
+    if (!baseline.metrics.count(k)) keys.push_back(k);
+
+  for (const auto& key : keys) {
+    GateRow row;
+    row.key = key;
+    const auto b = baseline.metrics.find(key);
+    const auto c = cand.find(key);
+    const bool in_base = b != baseline.metrics.end();
+    const bool in_cand = c != cand.end();
+    if (in_base) row.baseline = b->second.value;
+    if (in_cand) row.candidate = c->second.metric->value;
+    row.unit = in_cand ? c->second.metric->unit : b->second.unit;
+    const ResolvedTolerance tol = acceptance.resolve(key);
+    if (in_base && std::isfinite(b->second.value)) row.allowed = tol.allowed(b->second.value);
+
+    auto fail = [&](std::string why) {
+      row.status = GateStatus::fail;
+      row.reason = std::move(why);
+    };
+    if (in_cand && c->second.metric->verdict() == results::Verdict::fail) {
+      // Ignore rules relax the baseline comparison only: a failing check always fails.
+      const auto& m = *c->second.metric;
+      fail(m.reference ? fmt::format("fails its own check: {} vs reference {} ({}, allowed {})",
+                                     show_value(m.value), show_value(*m.reference),
+                                     results::to_string(m.comparison), show_tolerance(m.allowed()))
+                       : "fails its own check (no reference)");
+    } else if (tol.ignore) {
+      row.status = GateStatus::ignored;
+      row.reason = "ignored by " + tol.source + (tol.note.empty() ? "" : ": " + tol.note);
+    } else if (!in_cand) {
+      fail("missing from the candidate");
+    } else if (!std::isfinite(*row.candidate)) {
+      fail("candidate value is not finite");
+    } else if (!in_base) {
+      row.status = GateStatus::added;
+      row.reason = "not in the baseline";
+    } else if (!std::isfinite(*row.baseline)) {
+      fail("baseline value is not finite");
+    } else if (b->second.unit != c->second.metric->unit) {
+      fail("unit changed: '" + b->second.unit + "' -> '" + c->second.metric->unit + "'");
+    } else if (std::abs(*row.candidate - *row.baseline) > *row.allowed) {
+      fail("change exceeds the tolerance (" + tol.source + ")");
+    } else {
+      row.status = GateStatus::pass;
+    }
+    g.rows.push_back(std::move(row));
+  }
+  std::stable_sort(g.rows.begin(), g.rows.end(),
+                   [](const GateRow& a, const GateRow& b) { return a.key < b.key; });
+  for (const auto& r : g.rows)
+    if (r.status == GateStatus::fail) ++g.failed;
+  return g;
+}
+
+std::string format_gate_report(const GateResult& g) {
+  const std::vector<std::string> head = {"metric",   "unit",      "baseline", "candidate", "change",
+                                         "change %", "tolerance", "verdict",  "note"};
+  std::vector<std::vector<std::string>> cells;
+  for (const auto& r : g.rows) {
+    cells.push_back({terminal_safe(r.key), terminal_safe(r.unit), num(r.baseline), num(r.candidate),
+                     change_abs(r), change_pct(r),
+                     r.allowed ? fmt::format("±{:.3g}", *r.allowed) : "-", to_string(r.status),
+                     terminal_safe(r.reason)});
+  }
+  std::vector<std::size_t> width(head.size());
+  auto display_width = [](const std::string& s) {
+    std::size_t n = 0;  // UTF-8 code points (the ± sign, units like µm)
+    for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+  };
+  for (std::size_t i = 0; i < head.size(); ++i) {
+    width[i] = display_width(head[i]);
+    for (const auto& row : cells) width[i] = std::max(width[i], display_width(row[i]));
+  }
+  auto line = [&](const std::vector<std::string>& row) {
+    std::string s;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      const bool right = i >= 2 && i <= 6;  // the numbers
+      const std::string pad(width[i] - display_width(row[i]), ' ');
+      if (i) s += "  ";
+      if (i + 1 == row.size()) {
+        s += row[i];
+      } else {
+        s += right ? pad + row[i] : row[i] + pad;
+      }
+    }
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s + "\n";
+  };
+  std::string out = line(head);
+  std::size_t total = 0;
+  for (auto w : width) total += w + 2;
+  out += std::string(total > 2 ? total - 2 : 0, '-') + "\n";
+  for (const auto& row : cells) out += line(row);
+  const auto n = g.rows.size();
+  int added = 0, ignored = 0;
+  for (const auto& r : g.rows) {
+    added += r.status == GateStatus::added;
+    ignored += r.status == GateStatus::ignored;
+  }
+  out += fmt::format("\n{} metrics: {} pass, {} failed, {} new, {} ignored\n", n,
+                     n - g.failed - added - ignored, g.failed, added, ignored);
+  if (g.accepted())
+    out += fmt::format("ACCEPTED ({} metrics)\n", n);
+  else
+    out += fmt::format("REJECTED: {} of {} metrics failed\n", g.failed, n);
+  return out;
+}
+
+std::vector<std::string> baseline_blockers(const std::vector<results::CaseResult>& candidate) {
+  std::vector<std::string> out;
+  for (const auto& r : candidate) {
+    if (r.metrics.empty())
+      out.push_back(terminal_safe(r.suite + "/" + r.case_id) + ": the case reported no metric");
+    for (const auto& m : r.metrics) {
+      if (m.verdict() == results::Verdict::fail)
+        out.push_back(terminal_safe(metric_key(r, m)) + ": fails its own check (value " +
+                      show_value(m.value) + ")");
+      else if (!std::isfinite(m.value))
+        out.push_back(terminal_safe(metric_key(r, m)) + ": value is " + show_value(m.value));
+    }
+  }
+  return out;
+}
+
+std::string format_baseline_diff(const Baseline& before, const Baseline& after) {
+  std::string out;
+  int added = 0, removed = 0, changed = 0, same = 0;
+  auto value_text = [](const BaselineValue& v) {
+    return num(v.value) + (v.unit.empty() || v.unit == "1" ? "" : " " + terminal_safe(v.unit));
+  };
+  for (const auto& [key, v] : after.metrics) {
+    const auto old = before.metrics.find(key);
+    if (old == before.metrics.end()) {
+      out += "  added    " + terminal_safe(key) + " = " + value_text(v) + "\n";
+      ++added;
+      continue;
+    }
+    const bool same_value =
+        old->second.value == v.value || (std::isnan(old->second.value) && std::isnan(v.value));
+    if (same_value && old->second.unit == v.unit) {
+      ++same;
+      continue;
+    }
+    GateRow r;
+    r.baseline = old->second.value;
+    r.candidate = v.value;
+    out += "  changed  " + terminal_safe(key) + ": " + value_text(old->second) + " -> " +
+           value_text(v) + " (" + change_abs(r) + ", " + change_pct(r) + ")\n";
+    ++changed;
+  }
+  for (const auto& [key, v] : before.metrics)
+    if (!after.metrics.count(key)) {
+      out += "  removed  " + terminal_safe(key) + " (was " + value_text(v) + ")\n";
+      ++removed;
+    }
+  out += fmt::format("{} added, {} removed, {} changed, {} unchanged\n", added, removed, changed,
+                     same);
+  return out;
+}
+
+}  // namespace fbvv::report

@@ -1,0 +1,51 @@
+// `fbvv gate`: a candidate set of results against the committed baseline, under the
+// acceptance file's tolerances (docs/gating.md). A metric fails when its own verdict
+// fails, when it is missing from the candidate, when its value is NaN/inf, when its
+// unit changed, or when |candidate - baseline| > max(tol_abs, tol_rel * |baseline|).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reports/acceptance.hpp"
+#include "reports/baseline.hpp"
+#include "results/results.hpp"
+
+namespace fbvv::report {
+
+enum class GateStatus { pass, fail, added, ignored };
+
+struct GateRow {
+  std::string key;  ///< "<suite>/<case>/<metric>"
+  std::optional<double> baseline;
+  std::optional<double> candidate;
+  std::string unit;
+  std::optional<double> allowed;  ///< absent when there is nothing to compare
+  GateStatus status = GateStatus::fail;
+  std::string reason;  ///< why it failed, was ignored, or is new
+};
+
+struct GateResult {
+  std::vector<GateRow> rows;  ///< sorted by key
+  int failed = 0;
+  bool accepted() const { return failed == 0; }
+};
+
+GateResult run_gate(const Baseline& baseline, const std::vector<results::CaseResult>& candidate,
+                    const Acceptance& acceptance);
+
+/// The table (metric, baseline, candidate, change abs and %, tolerance, verdict, note)
+/// and a final line "ACCEPTED (n metrics)" or "REJECTED: k of n metrics failed".
+std::string format_gate_report(const GateResult& g);
+
+/// Candidate metrics that forbid recording it as the baseline (own verdict fail,
+/// NaN/inf, or a case without metrics), one line each; empty if none.
+std::vector<std::string> baseline_blockers(const std::vector<results::CaseResult>& candidate);
+
+/// What replacing `before` by `after` changes: added, removed and changed metrics
+/// with old -> new, and a final count line.
+std::string format_baseline_diff(const Baseline& before, const Baseline& after);
+
+std::string to_string(GateStatus s);
+
+}  // namespace fbvv::report

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds (Release), runs every verification
+# case, renders the report from the results and prints where it is.
+# Exit code: that of `fbvv verify` (0 all checks passed, 1 some failed) unless the
+# build or the report itself failed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$(nproc)"
+fbvv=build/release/fbvv
+out=out
+rm -rf "$out/results/verification"
+set +e
+"$fbvv" verify -o "$out/results/verification"
+verify_rc=$?
+set -e
+"$fbvv" report -i "$out/results" -o "$out/report" --title "fbvv verification report"
+echo
+echo "report: $(pwd)/$out/report/index.html"
+echo "summary: $(pwd)/$out/report/summary.md"
+exit "$verify_rc"

@@ -1,0 +1,40 @@
+// The contact-law pair a run uses (particle–particle and particle–wall), chosen once
+// per run: a std::variant visited outside the force loop, so the loop itself is a
+// template instantiation per law with no virtual call per contact.
+#pragma once
+#include <variant>
+
+#include "solver/contact/hertz_mindlin.hpp"
+#include "solver/contact/linear_spring_dashpot.hpp"
+
+namespace fbvv::dem {
+
+template <class Law>
+struct LawPair {
+  Law particle;  ///< particle–particle
+  Law wall;      ///< particle–wall (its own friction, rigid-wall moduli)
+  /// Elastic energy stored in a contact of overlap delta and tangential spring s [J].
+  double elastic_energy(const contact::ContactGeometry& g, const Vec3& s, bool is_wall) const;
+};
+
+using ContactLaws =
+    std::variant<LawPair<contact::LinearSpringDashpot>, LawPair<contact::HertzMindlin>>;
+
+template <>
+inline double LawPair<contact::LinearSpringDashpot>::elastic_energy(
+    const contact::ContactGeometry& g, const Vec3& s, bool is_wall) const {
+  const auto& p = (is_wall ? wall : particle).params();
+  return 0.5 * p.normal_stiffness * g.overlap * g.overlap +
+         0.5 * p.tangential_stiffness * s.squaredNorm();
+}
+
+template <>
+inline double LawPair<contact::HertzMindlin>::elastic_energy(const contact::ContactGeometry& g,
+                                                              const Vec3& s, bool is_wall) const {
+  const auto& p = (is_wall ? wall : particle).params();
+  const double k = contact::hertz_constant(p.effective_youngs_modulus, g.reduced_radius);
+  const double s_t = 8.0 * p.effective_shear_modulus * std::sqrt(g.reduced_radius * g.overlap);
+  return 0.4 * k * std::pow(g.overlap, 2.5) + 0.5 * s_t * s.squaredNorm();
+}
+
+}  // namespace fbvv::dem

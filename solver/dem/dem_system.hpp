@@ -1,0 +1,114 @@
+// The DEM system: particles, walls, neighbour list with contact history, a contact
+// law pair, and the time integrator (Kuwagi 2000 Eq. 3–4 with the Eq. 34–37 or
+// Hertz–Mindlin contacts).
+//
+// Integrator: velocity Verlet (kick–drift–kick), second order for translation and
+// rotation. Dashpots depend on velocity, so the force at t_{n+1} is evaluated with
+// the predicted velocity v* = v_{n+1/2} + (dt/2) a_n = v_{n+1} + O(dt^2), which
+// keeps the scheme second order; tangential springs integrate the mid-step relative
+// velocity v_{n+1/2}, consistent with the drift.
+//
+// 2D (dimension 2) is one particle layer in the x–y plane: z forces, and x/y
+// torques, are zeroed, so the same code runs both.
+#pragma once
+#include <vector>
+
+#include "solver/contact/contact_geometry.hpp"
+#include "solver/dem/contact_laws.hpp"
+#include "solver/dem/neighbor_list.hpp"
+#include "solver/dem/particle_store.hpp"
+#include "solver/dem/periodic_box.hpp"
+#include "solver/dem/walls.hpp"
+
+namespace fbvv::dem {
+
+struct DemSettings {
+  int dimension = 3;
+  double time_step = 1e-6;        ///< [s]
+  Vec3 gravity = Vec3::Zero();    ///< [m/s^2]
+  PeriodicBox box;
+  double skin = 0;                ///< neighbour skin [m]; <= 0: 0.2 x smallest radius
+  /// Tangential-force lever arm: R_i (false) or R_i - delta/2 to the contact point (true).
+  bool torque_arm_to_contact_point = false;
+  /// "particle" reading of K37: damp with the particle mass instead of m*.
+  bool damping_uses_particle_mass = false;
+  int threads = 0;                ///< 0: OpenMP default
+  /// Loops over fewer particles (or pairs) than this run on one thread: a parallel
+  /// region costs more than the work. Results do not depend on it.
+  std::ptrdiff_t parallel_threshold = 2000;
+};
+
+/// Contact force of one list entry at the last evaluation (for diagnostics).
+struct PairForce {
+  Vec3 force = Vec3::Zero();       ///< on the row particle i [N]
+  Vec3 n_cross_ft = Vec3::Zero();  ///< n x F_t: torque per unit lever arm [N]
+  double overlap = 0;              ///< [m], 0 when not touching
+  double normal_force = 0;         ///< signed, > 0 repulsive [N]
+};
+
+struct EnergyBreakdown {
+  double translational = 0;  ///< sum m v^2 / 2 [J]
+  double rotational = 0;     ///< sum I w^2 / 2 [J]
+  double elastic = 0;        ///< springs of all contacts [J]
+  double gravitational = 0;  ///< - sum m g.x [J]
+  double total() const { return translational + rotational + elastic + gravitational; }
+};
+
+class DemSystem {
+ public:
+  DemSystem(ParticleStore particles, std::vector<Wall> walls, ContactLaws laws,
+            DemSettings settings);
+
+  /// Advances one time step.
+  void step();
+  /// Advances n steps.
+  void advance(std::size_t n_steps);
+
+  double time() const { return time_; }
+  std::size_t step_count() const { return steps_; }
+  const DemSettings& settings() const { return settings_; }
+  const ParticleStore& particles() const { return particles_; }
+  /// Mutable access (coupling sets external forces; tests set states). Call
+  /// invalidate() after changing positions or the particle set.
+  ParticleStore& particles() { return particles_; }
+  void invalidate();
+  const NeighborList& neighbors() const { return neighbors_; }
+  const WallSet& walls() const { return walls_; }
+  const PairForce& pair_force(std::size_t k) const { return pair_force_[k]; }
+  const PairForce& wall_force(std::size_t w, std::size_t i) const {
+    return wall_force_[w * particles_.size() + i];
+  }
+
+  EnergyBreakdown energy() const;
+  Vec3 linear_momentum() const;
+  /// Total angular momentum about the origin, sum m x × v + I w [kg m^2/s].
+  Vec3 angular_momentum() const;
+  /// Number of touching particle pairs and particle–wall contacts.
+  std::size_t contact_count() const;
+
+ private:
+  /// Forces at the current state; history (tangential springs) advances by spring_dt
+  /// (0 for the evaluation of an initial state).
+  template <class Law>
+  void compute_forces(const LawPair<Law>& laws, double spring_dt);
+  template <class Law>
+  double elastic_energy(const LawPair<Law>& laws) const;
+  void compute_forces(double spring_dt);
+  void ensure_neighbors();
+  contact::ContactGeometry pair_geometry(std::size_t i, std::size_t j, const Vec3& d,
+                                         double dist) const;
+  contact::ContactGeometry wall_geometry(std::size_t i, const Wall& w, double distance) const;
+
+  ParticleStore particles_;
+  WallSet walls_;
+  ContactLaws laws_;
+  DemSettings settings_;
+  NeighborList neighbors_;
+  NeighborListSettings list_settings_;
+  std::vector<PairForce> pair_force_;
+  std::vector<PairForce> wall_force_;
+  double time_ = 0;
+  std::size_t steps_ = 0;
+};
+
+}  // namespace fbvv::dem

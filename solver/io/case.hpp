@@ -1,0 +1,128 @@
+// A validated, typed simulation case: what a TOML case file (docs/case-format.md)
+// becomes after loading. Every field is SI. Loading (case_file.hpp) guarantees the
+// invariants stated in the comments; code that builds a Case by hand (verification
+// cases, tests) calls validate_case() to get the same guarantees.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/core/vec.hpp"
+
+namespace fbvv::io {
+
+struct SimulationSettings {
+  int dimension = 3;            ///< 2 = one particle layer in the x–y plane (z frozen), or 3
+  double time_step = 1e-6;      ///< dt [s], > 0
+  double end_time = 0.0;        ///< [s], > 0
+  double output_interval = 0;   ///< [s] between series rows / snapshots; 0 = only the end
+  Vec3 gravity = Vec3(0, -9.81, 0);  ///< [m/s^2]
+  std::uint64_t seed = 1;       ///< RNG seed for random insertion
+  /// Stability rule: dt <= t_contact / min_steps_per_contact, t_contact the duration of
+  /// the shortest binary collision the case can have (see docs/case-format.md).
+  double min_steps_per_contact = 10.0;
+  int threads = 0;              ///< OpenMP threads; 0 = OMP default
+};
+
+struct Domain {
+  Vec3 min = Vec3::Zero();  ///< [m]
+  Vec3 max = Vec3::Zero();  ///< [m], max > min in every used dimension
+  std::array<bool, 3> periodic{false, false, false};
+};
+
+/// An infinite plane wall; particles live on the side `normal` points to.
+struct PlaneWall {
+  std::string name;
+  Vec3 point = Vec3::Zero();   ///< a point on the plane [m]
+  Vec3 normal = Vec3::UnitY(); ///< unit normal into the domain
+  Vec3 velocity = Vec3::Zero();///< rigid translation of the wall [m/s] (shaken walls)
+};
+
+struct Material {
+  double density = 0;          ///< rho_p [kg/m^3] > 0
+  double youngs_modulus = 0;   ///< E [Pa] > 0 (needed by Hertz–Mindlin)
+  double poisson_ratio = 0.3;  ///< nu in [0, 0.5)
+};
+
+enum class ContactModel { linear_spring_dashpot, hertz_mindlin };
+
+/// K21/K37 write `m` without saying which mass: the damping (and the Hooke contact
+/// duration) uses either the pair's reduced mass m* (default) or the particle mass.
+enum class DampingMass { reduced, particle };
+
+/// Lever arm of the tangential force: the particle radius R_i (Kuwagi K4, the
+/// classic benchmarks) or the distance to the contact point R_i - delta/2 (exact
+/// angular-momentum conservation).
+enum class TorqueArm { radius, contact_point };
+
+struct ContactSettings {
+  ContactModel model = ContactModel::linear_spring_dashpot;
+  // Linear spring–dashpot (Tsuji; Kuwagi K34–K37)
+  double normal_stiffness = 0;          ///< k_n [N/m] > 0
+  double tangential_stiffness = 0;      ///< k_t [N/m] >= 0 (default 2/7 k_n)
+  // Both models
+  double restitution = 1.0;             ///< e in (0, 1]
+  double tangential_restitution = -1;   ///< e_t for the tangential dashpot; <0 = same as e
+  double friction = std::numeric_limits<double>::infinity();  ///< mu >= 0, inf = never slides
+  double wall_friction = -1;            ///< < 0: same as friction
+  DampingMass damping_mass = DampingMass::reduced;
+  TorqueArm torque_arm = TorqueArm::radius;
+  /// Hertz stability check: approach speed of the reference collision [m/s].
+  double reference_impact_velocity = 1.0;
+};
+
+struct ParticleSpec {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  double radius = 0;  ///< [m] > 0
+  bool fixed = false; ///< held in place (packed beds)
+};
+
+enum class SizeDistribution { constant, uniform, gaussian, discrete };
+
+/// Random insertion: `count` non-overlapping spheres placed in a region with a
+/// seeded RNG (deterministic for a given seed).
+struct RandomInsertion {
+  std::size_t count = 0;
+  SizeDistribution distribution = SizeDistribution::constant;
+  double diameter = 0;        ///< constant: d [m]; gaussian: mean
+  double diameter_std = 0;    ///< gaussian standard deviation [m]
+  double diameter_min = 0;    ///< uniform / gaussian truncation [m]
+  double diameter_max = 0;
+  std::vector<double> class_diameters;  ///< discrete: class diameters [m]
+  std::vector<double> class_fractions;  ///< discrete: number fractions, sum 1
+  Vec3 region_min = Vec3::Zero();
+  Vec3 region_max = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();         ///< mean initial velocity [m/s]
+  double velocity_spread = 0;           ///< uniform random component amplitude [m/s]
+  std::size_t max_attempts = 1000;      ///< per particle before the insertion fails
+};
+
+struct ParticleSettings {
+  std::vector<ParticleSpec> list;       ///< explicit particles
+  std::optional<RandomInsertion> random;  ///< added after the explicit list
+};
+
+struct OutputSettings {
+  bool snapshots = false;   ///< write particle snapshots (VTK) at output_interval
+  bool energy_series = true;///< kinetic energy, momentum vs time
+};
+
+struct Case {
+  std::string name;
+  std::string source_path;   ///< file it came from ("" if built in code)
+  std::string source_sha256; ///< hash of the file bytes
+  SimulationSettings simulation;
+  Domain domain;
+  std::vector<PlaneWall> walls;
+  Material material;
+  ContactSettings contact;
+  ParticleSettings particles;
+  OutputSettings output;
+};
+
+}  // namespace fbvv::io

@@ -1,0 +1,351 @@
+// The TOML case-file loader (docs/case-format.md): TOML -> Case, with every key
+// checked for type and presence, unknown keys reported, then validate_case's
+// physical and stability checks with file lines.
+#include "solver/io/case_file.hpp"
+
+#include <fmt/core.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "solver/core/error.hpp"
+#include "solver/io/case_validation.hpp"
+#include "results/results.hpp"
+#include "solver/io/toml_reader.hpp"
+
+namespace fbvv::io {
+namespace {
+
+/// [x, y, z]; 2D cases may also write [x, y] (z = 0).
+std::optional<Vec3> read_vec(TableReader& t, std::string_view key, int dimension) {
+  const TomlValue* v = t.find(key);
+  if (v == nullptr) return std::nullopt;
+  const std::string full = t.key_path(key);
+  const std::string shape = dimension == 2 ? "an array of 3 numbers [x, y, z] or, in 2D, [x, y]"
+                                           : "an array of 3 numbers [x, y, z]";
+  if (!v->is_array()) t.fail_at(*v, full, "expected " + shape + ", found " + describe_value(*v));
+  const auto& a = v->as_array();
+  if (!(a.size() == 3 || (dimension == 2 && a.size() == 2)))
+    t.fail_at(*v, full, fmt::format("has {} element(s); expected {}", a.size(), shape));
+  Vec3 out = Vec3::Zero();
+  for (std::size_t i = 0; i < a.size(); ++i)
+    out[static_cast<int>(i)] =
+        t.to_number(a[i], fmt::format("{}[{}]", full, i), Infinity::forbidden);
+  return out;
+}
+
+Vec3 required_vec(TableReader& t, std::string_view key, int dimension, std::string_view meaning) {
+  const auto v = read_vec(t, key, dimension);
+  if (!v) t.missing(key, meaning);
+  return *v;
+}
+
+/// Angular velocity: [wx, wy, wz]; in 2D also a single number, the spin about z.
+std::optional<Vec3> read_angular_velocity(TableReader& t, std::string_view key, int dimension) {
+  const TomlValue* v = t.find(key);
+  if (v == nullptr) return std::nullopt;
+  if (dimension == 2 && (v->is_integer() || v->is_floating()))
+    return Vec3(0, 0, t.to_number(*v, t.key_path(key), Infinity::forbidden));
+  if (!v->is_array() || v->as_array().size() != 3)
+    t.fail_at(*v, t.key_path(key),
+              fmt::format("expected an array of 3 numbers [wx, wy, wz] [rad/s]{}, found {}",
+                          dimension == 2 ? " or, in 2D, one number (the spin about z)" : "",
+                          describe_value(*v)));
+  return read_vec(t, key, 3);
+}
+
+/// A count or similar: an integer >= minimum.
+std::optional<std::int64_t> read_integer_at_least(TableReader& t, std::string_view key,
+                                                  std::int64_t minimum, std::string_view what) {
+  const auto n = t.integer(key);
+  if (n && *n < minimum) t.fail(key, fmt::format("found {}; allowed: {} >= {}", *n, what, minimum));
+  return n;
+}
+
+int read_dimension(TableReader& sim) {
+  const auto d = sim.integer("dimension");
+  if (!d) return 3;
+  if (*d != 2 && *d != 3)
+    sim.fail("dimension",
+             fmt::format("found {}; allowed: 2 (one particle layer in the x-y plane) or 3", *d));
+  return static_cast<int>(*d);
+}
+
+SimulationSettings read_simulation(TableReader t) {
+  SimulationSettings s;
+  s.dimension = read_dimension(t);
+  s.time_step = t.required_number("time_step", "the DEM time step dt [s]");
+  s.end_time = t.required_number("end_time", "the simulated time [s]");
+  s.output_interval = t.number("output_interval").value_or(s.output_interval);
+  if (auto g = read_vec(t, "gravity", s.dimension)) s.gravity = *g;
+  if (auto seed = read_integer_at_least(t, "seed", 0, "a seed"))
+    s.seed = static_cast<std::uint64_t>(*seed);
+  s.min_steps_per_contact = t.number("min_steps_per_contact").value_or(s.min_steps_per_contact);
+  if (auto n = read_integer_at_least(t, "threads", 0, "a thread count")) {
+    if (*n > 4096) t.fail("threads", fmt::format("found {}; allowed: 0 .. 4096", *n));
+    s.threads = static_cast<int>(*n);
+  }
+  t.finish();
+  return s;
+}
+
+Domain read_domain(TableReader t, int dimension) {
+  Domain d;
+  d.min = required_vec(t, "min", dimension, "the domain's lower corner [m]");
+  d.max = required_vec(t, "max", dimension, "the domain's upper corner [m]");
+  if (auto p = t.boolean_array("periodic")) {
+    if (!(p->size() == 3 || (dimension == 2 && p->size() == 2)))
+      t.fail("periodic", fmt::format("has {} element(s); expected 3 booleans [x, y, z]{}",
+                                     p->size(), dimension == 2 ? " or, in 2D, [x, y]" : ""));
+    for (std::size_t k = 0; k < p->size(); ++k) d.periodic[k] = (*p)[k];
+  }
+  t.finish();
+  return d;
+}
+
+std::vector<PlaneWall> read_walls(TableReader& root, int dimension) {
+  std::vector<PlaneWall> walls;
+  auto entries = root.table_array("walls");
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    auto& t = entries[i];
+    PlaneWall w;
+    w.name = t.string("name").value_or(fmt::format("wall_{}", i));
+    w.point = required_vec(t, "point", dimension, "a point on the plane [m]");
+    w.normal = required_vec(t, "normal", dimension, "the normal pointing into the domain");
+    const double len = w.normal.norm();
+    if (!(len > 0))
+      t.fail("normal",
+             fmt::format("{} is the zero vector; give the direction pointing into the "
+                         "domain (it is normalised)",
+                         fmt::format("[{}, {}, {}]", w.normal[0], w.normal[1], w.normal[2])));
+    w.normal /= len;
+    if (auto v = read_vec(t, "velocity", dimension)) w.velocity = *v;
+    t.finish();
+    walls.push_back(std::move(w));
+  }
+  return walls;
+}
+
+const std::vector<std::string> kModels = {"linear", "hertz_mindlin"};
+
+ContactSettings read_contact(TableReader t) {
+  ContactSettings c;
+  const std::string model = t.choice("model", kModels, "linear");
+  c.model = model == "linear" ? ContactModel::linear_spring_dashpot : ContactModel::hertz_mindlin;
+  const std::string linear_only =
+      "it belongs to the linear spring-dashpot (contact.model = "
+      "\"linear\"); this case uses \"hertz_mindlin\"";
+  if (c.model == ContactModel::linear_spring_dashpot) {
+    c.normal_stiffness =
+        t.required_number("normal_stiffness", "k_n [N/m] of the linear spring-dashpot");
+    c.tangential_stiffness =
+        t.number("tangential_stiffness").value_or(2.0 / 7.0 * c.normal_stiffness);
+    if (auto et = t.number("tangential_restitution")) {
+      if (!(*et > 0 && *et <= 1))
+        t.fail("tangential_restitution",
+               fmt::format("found {:.6g}; allowed: 0 < e_t <= 1 (leave unset for the value of "
+                           "restitution)",
+                           *et));
+      c.tangential_restitution = *et;
+    }
+    const std::string dm = t.choice("damping_mass", {"reduced", "particle"}, "reduced");
+    c.damping_mass = dm == "reduced" ? DampingMass::reduced : DampingMass::particle;
+    t.forbid("reference_impact_velocity",
+             "it sets the Hertz stability check (contact.model = \"hertz_mindlin\"); the linear "
+             "contact duration does not depend on the impact speed");
+  } else {
+    t.forbid("normal_stiffness",
+             linear_only + " (Hertz stiffness comes from material.youngs_modulus)");
+    t.forbid("tangential_stiffness", linear_only);
+    t.forbid("tangential_restitution", linear_only);
+    t.forbid("damping_mass", linear_only + " (Hertz-Mindlin damps with m*)");
+    c.reference_impact_velocity =
+        t.number("reference_impact_velocity").value_or(c.reference_impact_velocity);
+  }
+  c.restitution = t.required_number("restitution", "the coefficient of restitution e, 0 < e <= 1");
+  c.friction =
+      t.required_number("friction", "the friction coefficient mu >= 0, or inf", Infinity::allowed);
+  if (auto wf = t.number("wall_friction", Infinity::allowed)) {
+    if (*wf < 0)
+      t.fail("wall_friction",
+             fmt::format("found {:.6g}; allowed: mu >= 0 or inf (leave unset for the value of "
+                         "friction)",
+                         *wf));
+    c.wall_friction = *wf;
+  }
+  const std::string arm = t.choice("torque_arm", {"radius", "contact_point"}, "radius");
+  c.torque_arm = arm == "radius" ? TorqueArm::radius : TorqueArm::contact_point;
+  t.finish();
+  return c;
+}
+
+Material read_material(TableReader t, ContactModel model) {
+  Material m;
+  m.density = t.required_number("density", "the particle density [kg/m^3]");
+  if (auto e = t.number("youngs_modulus")) {
+    m.youngs_modulus = *e;
+  } else if (model == ContactModel::hertz_mindlin) {
+    t.missing("youngs_modulus",
+              "Young's modulus E [Pa], needed by contact.model = "
+              "\"hertz_mindlin\"");
+  }
+  m.poisson_ratio = t.number("poisson_ratio").value_or(m.poisson_ratio);
+  t.finish();
+  return m;
+}
+
+ParticleSpec read_particle(TableReader& t, int dimension) {
+  ParticleSpec p;
+  p.position = required_vec(t, "position", dimension, "the centre [m]");
+  if (auto v = read_vec(t, "velocity", dimension)) p.velocity = *v;
+  if (auto w = read_angular_velocity(t, "angular_velocity", dimension)) p.angular_velocity = *w;
+  const auto radius = t.number("radius");
+  const auto diameter = t.number("diameter");
+  if (radius && diameter)
+    t.fail("diameter", "both radius and diameter are given; give exactly one");
+  if (!radius && !diameter) t.missing("radius", "the particle size: give radius or diameter [m]");
+  p.radius = radius ? *radius : 0.5 * *diameter;
+  if (diameter)  // checks of the radius then point at the diameter the file gave
+    t.sources().record(t.key_path("radius"), t.find("diameter"), t.key_path("diameter"));
+  p.fixed = t.boolean("fixed").value_or(false);
+  t.finish();
+  return p;
+}
+
+const std::vector<std::string> kDistributions = {"constant", "uniform", "gaussian", "discrete"};
+
+RandomInsertion read_random(TableReader t, const Domain& domain, int dimension) {
+  RandomInsertion r;
+  const auto count = read_integer_at_least(t, "count", 1, "the number of particles");
+  if (!count) t.missing("count", "the number of particles to insert");
+  r.count = static_cast<std::size_t>(*count);
+  const std::string dist = t.choice("distribution", kDistributions, "constant");
+  r.distribution = dist == "constant"   ? SizeDistribution::constant
+                   : dist == "uniform"  ? SizeDistribution::uniform
+                   : dist == "gaussian" ? SizeDistribution::gaussian
+                                        : SizeDistribution::discrete;
+  const std::string not_used = fmt::format("distribution = \"{}\" does not use it", dist);
+  auto forbid_all = [&](std::initializer_list<const char*> keys) {
+    for (const char* k : keys) t.forbid(k, not_used);
+  };
+  switch (r.distribution) {
+    case SizeDistribution::constant:
+      r.diameter = t.required_number("diameter", "the particle diameter [m]");
+      forbid_all(
+          {"diameter_std", "diameter_min", "diameter_max", "class_diameters", "class_fractions"});
+      break;
+    case SizeDistribution::uniform:
+      r.diameter_min = t.required_number("diameter_min", "the smallest diameter [m]");
+      r.diameter_max = t.required_number("diameter_max", "the largest diameter [m]");
+      forbid_all({"diameter", "diameter_std", "class_diameters", "class_fractions"});
+      break;
+    case SizeDistribution::gaussian: {
+      r.diameter = t.required_number("diameter", "the mean diameter [m]");
+      r.diameter_std = t.required_number("diameter_std", "the standard deviation [m]");
+      const auto lo = t.number("diameter_min");
+      const auto hi = t.number("diameter_max");
+      r.diameter_min = lo ? *lo : r.diameter - 3 * r.diameter_std;
+      r.diameter_max = hi ? *hi : r.diameter + 3 * r.diameter_std;
+      if (!lo && r.diameter_std > 0 && !(r.diameter_min > 0))
+        t.missing("diameter_min",
+                  fmt::format("the default truncation diameter - 3 diameter_std = {:.6g} m is not "
+                              "positive: give diameter_min > 0 [m]",
+                              r.diameter_min));
+      forbid_all({"class_diameters", "class_fractions"});
+      break;
+    }
+    case SizeDistribution::discrete: {
+      const auto d = t.number_array("class_diameters");
+      if (!d) t.missing("class_diameters", "the diameter of each size class [m]");
+      const auto f = t.number_array("class_fractions");
+      if (!f) t.missing("class_fractions", "the number fraction of each size class (sum 1)");
+      r.class_diameters = *d;
+      r.class_fractions = *f;
+      forbid_all({"diameter", "diameter_std", "diameter_min", "diameter_max"});
+      break;
+    }
+  }
+  r.region_min = read_vec(t, "region_min", dimension).value_or(domain.min);
+  r.region_max = read_vec(t, "region_max", dimension).value_or(domain.max);
+  if (auto v = read_vec(t, "velocity", dimension)) r.velocity = *v;
+  r.velocity_spread = t.number("velocity_spread").value_or(0.0);
+  if (auto n = read_integer_at_least(t, "max_attempts", 1, "attempts per particle"))
+    r.max_attempts = static_cast<std::size_t>(*n);
+  t.finish();
+  return r;
+}
+
+ParticleSettings read_particles(TableReader t, const Domain& domain, int dimension) {
+  ParticleSettings p;
+  for (auto& entry : t.table_array("list")) p.list.push_back(read_particle(entry, dimension));
+  if (auto r = t.table("random")) p.random = read_random(*r, domain, dimension);
+  if (p.list.empty() && !p.random)
+    t.fail("list",
+           "[particles] defines no particles: give [[particles.list]] entries and/or a "
+           "[particles.random] table");
+  t.finish();
+  return p;
+}
+
+OutputSettings read_output(TableReader t) {
+  OutputSettings o;
+  o.snapshots = t.boolean("snapshots").value_or(o.snapshots);
+  o.energy_series = t.boolean("energy_series").value_or(o.energy_series);
+  t.finish();
+  return o;
+}
+
+Case load(const std::string& text, const std::string& origin) {
+  const TomlValue doc = parse_toml(text, origin);
+  SourceMap sources(origin);
+  TableReader root(doc, "", sources);
+  Case c;
+  c.name = root.required_string("name", "the case name, used to label its results");
+  if (c.name.empty()) root.fail("name", "is empty; give the case a name");
+  c.simulation = read_simulation(root.required_table("simulation", "time step, end time, ..."));
+  const int dim = c.simulation.dimension;
+  c.domain = read_domain(root.required_table("domain", "the box holding the particles"), dim);
+  c.walls = read_walls(root, dim);
+  c.contact = read_contact(root.required_table("contact", "the contact law and its constants"));
+  c.material =
+      read_material(root.required_table("material", "the particle material"), c.contact.model);
+  c.particles = read_particles(
+      root.required_table("particles", "[[particles.list]] entries and/or [particles.random]"),
+      c.domain, dim);
+  if (auto out = root.table("output")) c.output = read_output(*out);
+  root.finish();
+  c.source_sha256 = results::sha256_hex(text);
+  validate_case_fields(c, &sources);
+  return c;
+}
+
+}  // namespace
+
+Case load_case_file(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  const std::string shown = path.string();
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw InputError(fmt::format("{}: cannot open case file: no such file", shown));
+  if (fs::is_directory(path, ec))
+    throw InputError(fmt::format("{}: cannot open case file: it is a directory", shown));
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw InputError(fmt::format("{}: cannot open case file: {}", shown, std::strerror(errno)));
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) throw InputError(fmt::format("{}: cannot read case file", shown));
+  Case c = load(bytes.str(), shown);
+  c.source_path = fs::absolute(path, ec).lexically_normal().string();
+  if (ec) c.source_path = shown;
+  return c;
+}
+
+Case load_case_string(const std::string& toml_text, const std::string& origin) {
+  return load(toml_text, origin);
+}
+
+}  // namespace fbvv::io

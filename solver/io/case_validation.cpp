@@ -1,0 +1,514 @@
+// Physical and stability checks of a Case (see case_validation.hpp and
+// docs/case-format.md, "Validation").
+#include "solver/io/case_validation.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "solver/core/constants.hpp"
+#include "solver/core/error.hpp"
+#include "solver/io/case_file.hpp"
+#include "solver/io/contact_time_scale.hpp"
+#include "solver/io/overlap_check.hpp"
+#include "solver/io/size_distribution.hpp"
+
+namespace fbvv::io {
+namespace {
+
+constexpr const char* kAxis[3] = {"x", "y", "z"};
+
+std::string num(double x) {
+  return fmt::format("{:.6g}", x);
+}
+std::string vec(const Vec3& v) {
+  return fmt::format("[{:.6g}, {:.6g}, {:.6g}]", v[0], v[1], v[2]);
+}
+bool finite(const Vec3& v) {
+  return v.allFinite();
+}
+
+/// Raises errors that name the TOML key and, for cases read from a file, its line.
+class Checker {
+ public:
+  Checker(const Case& c, const SourceMap* sources) : c_(c), sources_(sources) {}
+
+  [[noreturn]] void fail(const std::string& key, std::string what,
+                         const std::vector<std::string>& also = {},
+                         const std::vector<std::string>& hints = {}) const {
+    if (sources_ == nullptr) {
+      const std::string origin = !c_.source_path.empty() ? c_.source_path
+                                 : c_.name.empty()       ? std::string("case (built in code)")
+                                                         : fmt::format("case \"{}\"", c_.name);
+      throw InputError(input_error_message(origin, key, what, {}, hints));
+    }
+    std::vector<ErrorPoint> points;
+    std::string shown_key = key;
+    const auto at = sources_->locate(key);
+    if (at.entry != nullptr) {
+      if (at.exact && !at.entry->written_key.empty()) shown_key = at.entry->written_key;
+      points.push_back({at.entry->node, at.exact ? "here" : "in this table"});
+    }
+    if (!at.exact) what += " (the key is not in the file: this is its default value)";
+    for (const auto& k : also) {
+      const auto other = sources_->locate(k);
+      if (other.entry != nullptr) points.push_back({other.entry->node, "and " + k + " here"});
+    }
+    throw InputError(input_error_message(sources_->origin(), shown_key, what, points, hints));
+  }
+
+  void require(bool ok, const std::string& key, const std::string& what) const {
+    if (!ok) fail(key, what);
+  }
+  void positive(double x, const std::string& key, const std::string& what) const {
+    require(std::isfinite(x) && x > 0, key,
+            fmt::format("{} must be a finite number > 0, found {}", what, num(x)));
+  }
+  void finite_vec(const Vec3& v, const std::string& key) const {
+    require(finite(v), key, fmt::format("components must be finite, found {}", vec(v)));
+  }
+  /// 2D cases are one layer in the x–y plane: z components must vanish.
+  void planar(const Vec3& v, const std::string& key, const std::string& what) const {
+    if (c_.simulation.dimension == 2 && v[2] != 0.0)
+      fail(key, fmt::format("{} has z component {} in a 2D case (simulation.dimension = 2: "
+                            "particles move in the x-y plane, every z component must be 0)",
+                            what, num(v[2])));
+  }
+  /// n = x / dt must be a whole number of steps (to rounding of the decimal inputs).
+  void whole_steps(double x, const std::string& key) const {
+    const double n = x / c_.simulation.time_step;
+    if (std::abs(n - std::round(n)) > 1e-9 + 1e-12 * n)
+      fail(key, fmt::format("{} s is not a whole number of time steps: {} / simulation.time_step "
+                            "= {:.10g} steps; allowed: an integer multiple of time_step = {} s",
+                            num(x), num(x), n, num(c_.simulation.time_step)));
+  }
+
+ private:
+  const Case& c_;
+  const SourceMap* sources_;
+};
+
+void check_name(const Case& c, const Checker& ck) {
+  if (c.name.empty()) return;
+  const bool ok_chars = std::all_of(c.name.begin(), c.name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
+  });
+  ck.require(ok_chars && c.name.front() != '.', "name",
+             fmt::format("\"{}\" is not allowed: the name labels result folders; use letters, "
+                         "digits, '-', '_' and '.', not starting with '.'",
+                         c.name));
+}
+
+void check_simulation(const Case& c, const Checker& ck) {
+  const auto& s = c.simulation;
+  ck.require(
+      s.dimension == 2 || s.dimension == 3, "simulation.dimension",
+      fmt::format("found {}; allowed: 2 (one particle layer in the x-y plane) or 3", s.dimension));
+  ck.positive(s.time_step, "simulation.time_step", "the time step");
+  ck.positive(s.end_time, "simulation.end_time", "the end time");
+  ck.require(s.end_time >= s.time_step, "simulation.end_time",
+             fmt::format("end_time = {} s is shorter than one time step ({} s)", num(s.end_time),
+                         num(s.time_step)));
+  ck.whole_steps(s.end_time, "simulation.end_time");
+  ck.require(std::isfinite(s.output_interval) && s.output_interval >= 0,
+             "simulation.output_interval",
+             fmt::format("found {}; allowed: 0 (write only the final state) or a time in "
+                         "[time_step, end_time]",
+                         num(s.output_interval)));
+  if (s.output_interval > 0) {
+    ck.require(s.output_interval >= s.time_step && s.output_interval <= s.end_time,
+               "simulation.output_interval",
+               fmt::format("found {} s; allowed: 0 (only the final state) or a time between "
+                           "time_step = {} s and end_time = {} s",
+                           num(s.output_interval), num(s.time_step), num(s.end_time)));
+    ck.whole_steps(s.output_interval, "simulation.output_interval");
+  }
+  ck.finite_vec(s.gravity, "simulation.gravity");
+  ck.planar(s.gravity, "simulation.gravity", "gravity");
+  ck.require(std::isfinite(s.min_steps_per_contact) && s.min_steps_per_contact >= 1,
+             "simulation.min_steps_per_contact",
+             fmt::format("found {}; allowed: a number >= 1 (time steps per shortest collision)",
+                         num(s.min_steps_per_contact)));
+  ck.require(s.threads >= 0, "simulation.threads",
+             fmt::format("found {}; allowed: 0 (OpenMP default) or a positive count", s.threads));
+}
+
+void check_domain(const Case& c, const Checker& ck) {
+  const auto& d = c.domain;
+  const int dim = c.simulation.dimension;
+  ck.finite_vec(d.min, "domain.min");
+  ck.finite_vec(d.max, "domain.max");
+  ck.planar(d.min, "domain.min", "the domain's min corner");
+  ck.planar(d.max, "domain.max", "the domain's max corner");
+  for (int k = 0; k < dim; ++k)
+    if (!(d.max[k] > d.min[k]))
+      ck.fail("domain.max",
+              fmt::format("max {} = {} m must be greater than min {} = {} m (found max {} min "
+                          "in direction {})",
+                          kAxis[k], num(d.max[k]), kAxis[k], num(d.min[k]),
+                          d.max[k] == d.min[k] ? "=" : "<", kAxis[k]),
+              {"domain.min"});
+  if (dim == 2 && d.periodic[2])
+    ck.fail("domain.periodic", "z cannot be periodic in a 2D case (simulation.dimension = 2)");
+}
+
+void check_walls(const Case& c, const Checker& ck) {
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < c.walls.size(); ++i) {
+    const auto& w = c.walls[i];
+    const std::string p = fmt::format("walls[{}]", i);
+    if (!w.name.empty() && !names.insert(w.name).second)
+      ck.fail(p + ".name", fmt::format("\"{}\" is used by an earlier wall; wall names must be "
+                                       "unique (they label wall-force output)",
+                                       w.name));
+    ck.finite_vec(w.point, p + ".point");
+    ck.finite_vec(w.velocity, p + ".velocity");
+    ck.finite_vec(w.normal, p + ".normal");
+    const double len = w.normal.norm();
+    ck.require(len > 0, p + ".normal",
+               "the normal is the zero vector; give the direction "
+               "pointing into the domain");
+    ck.require(std::abs(len - 1.0) <= 1e-9, p + ".normal",
+               fmt::format("{} has length {}; a case built in code must give a unit normal "
+                           "(the file loader normalises)",
+                           vec(w.normal), num(len)));
+    ck.planar(w.point, p + ".point", "the wall point");
+    ck.planar(w.normal, p + ".normal", "the wall normal");
+    ck.planar(w.velocity, p + ".velocity", "the wall velocity");
+  }
+}
+
+void check_material(const Case& c, const Checker& ck) {
+  const auto& m = c.material;
+  ck.positive(m.density, "material.density", "the particle density [kg/m^3]");
+  ck.require(std::isfinite(m.youngs_modulus) && m.youngs_modulus >= 0, "material.youngs_modulus",
+             fmt::format("found {}; allowed: a Young's modulus > 0 [Pa]", num(m.youngs_modulus)));
+  if (c.contact.model == ContactModel::hertz_mindlin)
+    ck.require(m.youngs_modulus > 0, "material.youngs_modulus",
+               "contact.model = \"hertz_mindlin\" needs a Young's modulus > 0 [Pa]");
+  ck.require(std::isfinite(m.poisson_ratio) && m.poisson_ratio >= 0 && m.poisson_ratio < 0.5,
+             "material.poisson_ratio",
+             fmt::format("found {}; allowed: 0 <= nu < 0.5", num(m.poisson_ratio)));
+}
+
+void check_contact(const Case& c, const Checker& ck) {
+  const auto& k = c.contact;
+  if (k.model == ContactModel::linear_spring_dashpot) {
+    ck.positive(k.normal_stiffness, "contact.normal_stiffness", "the normal stiffness k_n [N/m]");
+    ck.require(std::isfinite(k.tangential_stiffness) && k.tangential_stiffness >= 0,
+               "contact.tangential_stiffness",
+               fmt::format("found {}; allowed: k_t >= 0 [N/m] (default 2/7 k_n)",
+                           num(k.tangential_stiffness)));
+    ck.require(std::isnan(k.tangential_restitution)
+                   ? false
+                   : (k.tangential_restitution < 0 ||
+                      (k.tangential_restitution > 0 && k.tangential_restitution <= 1)),
+               "contact.tangential_restitution",
+               fmt::format("found {}; allowed: 0 < e_t <= 1 (or unset: same as restitution)",
+                           num(k.tangential_restitution)));
+  } else if (k.damping_mass == DampingMass::particle) {
+    ck.fail("contact.damping_mass",
+            "\"particle\" applies to the linear spring-dashpot (Kuwagi K37) only; "
+            "Hertz-Mindlin damps with m*");
+  }
+  ck.require(std::isfinite(k.restitution) && k.restitution > 0 && k.restitution <= 1,
+             "contact.restitution",
+             fmt::format("found {}; allowed: 0 < e <= 1", num(k.restitution)));
+  ck.require(
+      !std::isnan(k.friction) && k.friction >= 0, "contact.friction",
+      fmt::format("found {}; allowed: mu >= 0, or inf (contacts never slide)", num(k.friction)));
+  ck.require(!std::isnan(k.wall_friction), "contact.wall_friction",
+             "found nan; allowed: mu >= 0, or inf (or unset: same as friction)");
+  ck.require(std::isfinite(k.reference_impact_velocity) && k.reference_impact_velocity > 0,
+             "contact.reference_impact_velocity",
+             fmt::format("found {}; allowed: a speed > 0 [m/s]", num(k.reference_impact_velocity)));
+}
+
+/// Inside the domain in the used directions (touching the boundary is allowed).
+void check_explicit_particles(const Case& c, const Checker& ck) {
+  const int dim = c.simulation.dimension;
+  const auto& d = c.domain;
+  for (std::size_t i = 0; i < c.particles.list.size(); ++i) {
+    const auto& p = c.particles.list[i];
+    const std::string key = fmt::format("particles.list[{}]", i);
+    ck.finite_vec(p.position, key + ".position");
+    ck.finite_vec(p.velocity, key + ".velocity");
+    ck.finite_vec(p.angular_velocity, key + ".angular_velocity");
+    ck.positive(p.radius, key + ".radius", "the particle radius [m]");
+    ck.planar(p.position, key + ".position", "the position");
+    ck.planar(p.velocity, key + ".velocity", "the velocity");
+    if (dim == 2 && (p.angular_velocity[0] != 0 || p.angular_velocity[1] != 0))
+      ck.fail(key + ".angular_velocity",
+              fmt::format("{} in a 2D case: particles spin about z only, the x and y "
+                          "components must be 0",
+                          vec(p.angular_velocity)));
+    const double tol = 1e-9 * p.radius;
+    for (int k = 0; k < dim; ++k) {
+      const double reach = d.periodic[k] ? 0.0 : p.radius;
+      if (p.position[k] - reach >= d.min[k] - tol && p.position[k] + reach <= d.max[k] + tol)
+        continue;
+      const std::string allowed =
+          d.periodic[k] ? fmt::format("{} <= {} <= {} (periodic direction: the centre inside)",
+                                      num(d.min[k]), kAxis[k], num(d.max[k]))
+                        : fmt::format("{} <= {} - r and {} + r <= {} (the whole sphere inside)",
+                                      num(d.min[k]), kAxis[k], kAxis[k], num(d.max[k]));
+      ck.fail(key + ".position",
+              fmt::format("the particle (centre {}, radius {} m) is outside the domain in {}: "
+                          "allowed {}",
+                          vec(p.position), num(p.radius), kAxis[k], allowed));
+    }
+    for (std::size_t w = 0; w < c.walls.size(); ++w) {
+      const auto& wall = c.walls[w];
+      const double dist = (p.position - wall.point).dot(wall.normal);
+      if (dist < p.radius - tol)
+        ck.fail(key + ".position",
+                fmt::format("the particle (centre {}, radius {} m) is {} wall {} \"{}\": its "
+                            "distance from the plane along the normal is {} m; allowed: >= the "
+                            "radius",
+                            vec(p.position), num(p.radius), dist < 0 ? "behind" : "overlapping", w,
+                            wall.name, num(dist)),
+                {fmt::format("walls[{}]", w)});
+    }
+  }
+
+  OverlapQuery q;
+  for (const auto& p : c.particles.list) {
+    q.position.push_back(p.position);
+    q.radius.push_back(p.radius);
+  }
+  q.box_min = d.min;
+  q.box_max = d.max;
+  q.periodic = d.periodic;
+  if (const auto pair = find_overlapping_pair(q)) {
+    const auto [i, j] = *pair;
+    const auto& a = c.particles.list[i];
+    const auto& b = c.particles.list[j];
+    Vec3 sep = b.position - a.position;
+    for (int k = 0; k < 3; ++k)
+      if (d.periodic[k]) {
+        const double len = d.max[k] - d.min[k];
+        sep[k] -= len * std::nearbyint(sep[k] / len);
+      }
+    ck.fail(fmt::format("particles.list[{}]", i),
+            fmt::format("overlaps particles.list[{}]: centre distance {} m < sum of radii {} m "
+                        "(overlap {} m); explicit particles may touch but not overlap",
+                        j, num(sep.norm()), num(a.radius + b.radius),
+                        num(a.radius + b.radius - sep.norm())),
+            {fmt::format("particles.list[{}]", j)});
+  }
+}
+
+void check_distribution(const RandomInsertion& r, const Checker& ck) {
+  const std::string p = "particles.random.";
+  switch (r.distribution) {
+    case SizeDistribution::constant:
+      ck.positive(r.diameter, p + "diameter", "the particle diameter [m]");
+      break;
+    case SizeDistribution::uniform:
+      ck.positive(r.diameter_min, p + "diameter_min", "the smallest diameter [m]");
+      ck.require(std::isfinite(r.diameter_max) && r.diameter_max > r.diameter_min,
+                 p + "diameter_max",
+                 fmt::format("found {} m; allowed: diameter_max > diameter_min = {} m (for equal "
+                             "sizes use distribution = \"constant\")",
+                             num(r.diameter_max), num(r.diameter_min)));
+      break;
+    case SizeDistribution::gaussian:
+      ck.positive(r.diameter, p + "diameter", "the mean diameter [m]");
+      ck.positive(r.diameter_std, p + "diameter_std", "the standard deviation of the diameter [m]");
+      ck.positive(r.diameter_min, p + "diameter_min",
+                  "the truncation diameter_min (the smallest diameter sets the stability "
+                  "rule, so the Gaussian must be truncated)");
+      ck.require(std::isfinite(r.diameter_max) && r.diameter_max > r.diameter_min,
+                 p + "diameter_max",
+                 fmt::format("found {} m; allowed: diameter_max > diameter_min = {} m",
+                             num(r.diameter_max), num(r.diameter_min)));
+      {
+        const double prob = gaussian_window_probability(r);
+        ck.require(prob >= 0.01, p + "diameter_min",
+                   fmt::format("the window [diameter_min, diameter_max] = [{}, {}] m holds only "
+                               "{:.3g} of the Gaussian (mean {} m, std {} m); allowed: >= 0.01",
+                               num(r.diameter_min), num(r.diameter_max), prob, num(r.diameter),
+                               num(r.diameter_std)));
+      }
+      break;
+    case SizeDistribution::discrete: {
+      ck.require(!r.class_diameters.empty(), p + "class_diameters",
+                 "needs at least one class diameter");
+      ck.require(r.class_fractions.size() == r.class_diameters.size(), p + "class_fractions",
+                 fmt::format("has {} entries but class_diameters has {}; give one number "
+                             "fraction per class",
+                             r.class_fractions.size(), r.class_diameters.size()));
+      double sum = 0;
+      for (std::size_t i = 0; i < r.class_diameters.size(); ++i) {
+        ck.positive(r.class_diameters[i], fmt::format("{}class_diameters[{}]", p, i),
+                    "a class diameter [m]");
+        ck.require(std::isfinite(r.class_fractions[i]) && r.class_fractions[i] >= 0,
+                   fmt::format("{}class_fractions[{}]", p, i),
+                   fmt::format("found {}; allowed: a number fraction in [0, 1]",
+                               num(r.class_fractions[i])));
+        sum += r.class_fractions[i];
+      }
+      ck.require(std::abs(sum - 1.0) <= 1e-6, p + "class_fractions",
+                 fmt::format("the number fractions sum to {:.9g}; allowed: 1 (within 1e-6)", sum));
+      break;
+    }
+  }
+}
+
+void check_random_insertion(const Case& c, const Checker& ck) {
+  if (!c.particles.random) return;
+  const auto& r = *c.particles.random;
+  const int dim = c.simulation.dimension;
+  const auto& d = c.domain;
+  const std::string p = "particles.random.";
+  ck.require(r.count >= 1, p + "count",
+             "found 0; allowed: >= 1 (remove [particles.random] to insert none)");
+  ck.require(r.max_attempts >= 1, p + "max_attempts", "found 0; allowed: >= 1");
+  check_distribution(r, ck);
+  ck.finite_vec(r.velocity, p + "velocity");
+  ck.planar(r.velocity, p + "velocity", "the insertion velocity");
+  ck.require(std::isfinite(r.velocity_spread) && r.velocity_spread >= 0, p + "velocity_spread",
+             fmt::format("found {}; allowed: >= 0 [m/s]", num(r.velocity_spread)));
+  ck.finite_vec(r.region_min, p + "region_min");
+  ck.finite_vec(r.region_max, p + "region_max");
+  ck.planar(r.region_min, p + "region_min", "the insertion region's min corner");
+  ck.planar(r.region_max, p + "region_max", "the insertion region's max corner");
+
+  const double d_max = largest_diameter(r);
+  for (int k = 0; k < dim; ++k) {
+    if (!(r.region_max[k] > r.region_min[k]))
+      ck.fail(p + "region_max",
+              fmt::format("region_max {} = {} m must be greater than region_min {} = {} m",
+                          kAxis[k], num(r.region_max[k]), kAxis[k], num(r.region_min[k])),
+              {p + "region_min"});
+    const double tol = 1e-9 * (d.max[k] - d.min[k]);
+    if (r.region_min[k] < d.min[k] - tol || r.region_max[k] > d.max[k] + tol)
+      ck.fail(r.region_min[k] < d.min[k] - tol ? p + "region_min" : p + "region_max",
+              fmt::format("the insertion region {} .. {} leaves the domain {} .. {} in {}; "
+                          "allowed: domain.min <= region_min < region_max <= domain.max",
+                          vec(r.region_min), vec(r.region_max), vec(d.min), vec(d.max), kAxis[k]));
+    if (!d.periodic[k] && r.region_max[k] - r.region_min[k] < d_max * (1 - 1e-9))
+      ck.fail(p + "region_max",
+              fmt::format("the insertion region is {} m wide in {}, less than the largest "
+                          "diameter {} m: no particle fits (particles lie wholly inside the "
+                          "region)",
+                          num(r.region_max[k] - r.region_min[k]), kAxis[k], num(d_max)));
+  }
+
+  // Every corner of the region on the inner side of every wall: spheres placed inside
+  // the box then never cross a wall.
+  const double diag = (r.region_max - r.region_min).head(dim).norm();
+  for (std::size_t w = 0; w < c.walls.size(); ++w) {
+    const auto& wall = c.walls[w];
+    for (int corner = 0; corner < (1 << dim); ++corner) {
+      Vec3 x = r.region_min;
+      for (int k = 0; k < dim; ++k)
+        if (corner & (1 << k)) x[k] = r.region_max[k];
+      const double dist = (x - wall.point).dot(wall.normal);
+      if (dist < -1e-9 * diag)
+        ck.fail(p + "region_min",
+                fmt::format("the insertion region {} .. {} reaches behind wall {} \"{}\" (its "
+                            "corner {} is {} m on the wrong side); allowed: the whole region on "
+                            "the side the normal points to",
+                            vec(r.region_min), vec(r.region_max), w, wall.name, vec(x), num(-dist)),
+                {fmt::format("walls[{}]", w)});
+    }
+  }
+
+  // Packing-fraction bound: the requested solid fraction of the region against the
+  // saturation limit of random sequential insertion (explicit particles whose
+  // centres lie in the region count too).
+  double region = 1;
+  for (int k = 0; k < dim; ++k) region *= r.region_max[k] - r.region_min[k];
+  double explicit_measure = 0;
+  for (const auto& q : c.particles.list) {
+    bool inside = true;
+    for (int k = 0; k < dim; ++k)
+      inside = inside && q.position[k] >= r.region_min[k] && q.position[k] <= r.region_max[k];
+    if (inside)
+      explicit_measure += dim == 2 ? constants::pi * q.radius * q.radius
+                                   : 4.0 / 3.0 * constants::pi * std::pow(q.radius, 3);
+  }
+  const double mean = mean_particle_measure(r, dim);
+  const double fraction = (static_cast<double>(r.count) * mean + explicit_measure) / region;
+  const double limit = dim == 2 ? kRandomInsertionLimit2D : kRandomInsertionLimit3D;
+  if (fraction > limit) {
+    const double fit = std::max(0.0, std::floor((limit * region - explicit_measure) / mean));
+    ck.fail(p + "count",
+            fmt::format("{} particles (mean {} {} m^{}) fill {:.4g} of the insertion region "
+                        "({} m^{}), above {} = the saturation {} fraction of random sequential "
+                        "insertion in {}D; at most about {} particles can be placed: enlarge "
+                        "region_min/region_max or lower count",
+                        r.count, dim == 2 ? "area" : "volume", num(mean), dim, fraction,
+                        num(region), dim, limit, dim == 2 ? "area" : "volume", dim, fit));
+  }
+}
+
+/// A periodic direction shorter than two particle diameters lets a particle touch
+/// two images of the same neighbour (or its own image): the minimum-image
+/// convention the contact search relies on needs L >= 2 d_max.
+void check_periodic_extent(const Case& c, const Checker& ck) {
+  double d_max = 0;
+  for (const auto& p : c.particles.list) d_max = std::max(d_max, 2 * p.radius);
+  if (c.particles.random) d_max = std::max(d_max, largest_diameter(*c.particles.random));
+  for (int k = 0; k < c.simulation.dimension; ++k) {
+    const double len = c.domain.max[k] - c.domain.min[k];
+    if (c.domain.periodic[k] && len < 2 * d_max)
+      ck.fail("domain.periodic",
+              fmt::format("the domain is {} m long in the periodic direction {}, less than twice "
+                          "the largest particle diameter ({} m); allowed: at least {} m (the "
+                          "minimum-image convention)",
+                          num(len), kAxis[k], num(d_max), num(2 * d_max)));
+  }
+}
+
+void check_stability(const Case& c, const Checker& ck) {
+  const auto t = shortest_contact(c);
+  if (!t) return;
+  const double dt = c.simulation.time_step;
+  if (dt > t->max_time_step)
+    ck.fail("simulation.time_step",
+            fmt::format("dt = {} s is unstable: the shortest collision of this case ({}) lasts "
+                        "t_contact = {} s [{}]. Rule: dt <= t_contact / "
+                        "simulation.min_steps_per_contact = {} s / {} = {} s. Largest allowed "
+                        "dt: {} s",
+                        num(dt), t->collision, num(t->duration), t->formula, num(t->duration),
+                        num(c.simulation.min_steps_per_contact), num(t->max_time_step),
+                        num(t->max_time_step)),
+            {},
+            {"lower time_step, or (if fewer steps per collision are acceptable) lower "
+             "simulation.min_steps_per_contact"});
+}
+
+}  // namespace
+
+void validate_case_fields(const Case& c, const SourceMap* sources) {
+  const Checker ck(c, sources);
+  check_name(c, ck);
+  check_simulation(c, ck);
+  check_domain(c, ck);
+  check_walls(c, ck);
+  check_material(c, ck);
+  check_contact(c, ck);
+  if (c.particles.random && c.particles.random->count == 0)
+    ck.fail("particles.random.count",
+            "found 0; allowed: >= 1 (remove [particles.random] to insert none)");
+  const std::size_t total =
+      c.particles.list.size() + (c.particles.random ? c.particles.random->count : 0);
+  if (total == 0)
+    ck.fail("particles",
+            "the case has no particles: give [[particles.list]] entries and/or "
+            "[particles.random] with count >= 1");
+  check_explicit_particles(c, ck);
+  check_random_insertion(c, ck);
+  check_periodic_extent(c, ck);
+  check_stability(c, ck);
+}
+
+void validate_case(const Case& c) {
+  validate_case_fields(c, nullptr);
+}
+
+}  // namespace fbvv::io

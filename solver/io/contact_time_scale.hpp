@@ -1,0 +1,33 @@
+// The stability rule of a case: the duration of the shortest binary collision the
+// case can have, and the largest time step it allows,
+//   dt <= t_contact / simulation.min_steps_per_contact.
+// Linear spring–dashpot (Kuwagi K12, K37): t_contact = pi / sqrt(k_n/m* - (eta_n/2m*)^2),
+//   eta_n = 2 gamma(e) sqrt(k_n m_d), m_d = m* ("reduced") or the particle mass.
+// Hertz (physics.md §1.2): t_contact = 2.9432 (m*^2 / (K^2 v))^(1/5), K = (4/3) E* sqrt(R*),
+//   undamped (damping only lengthens it), v = the reference impact velocity.
+// The collisions considered are those the DEM can produce: two moving particles (the
+// two smallest), a moving particle on a fixed one, and a moving particle on a wall.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "solver/io/case.hpp"
+
+namespace fbvv::io {
+
+struct ContactTimeScale {
+  double duration = 0;         ///< t_contact [s]
+  double max_time_step = 0;    ///< t_contact / min_steps_per_contact [s]
+  double reduced_mass = 0;     ///< m* of that collision [kg]
+  double reduced_radius = 0;   ///< R* of that collision [m]
+  double impact_velocity = 0;  ///< Hertz: approach speed used [m/s]; 0 for linear
+  std::string collision;       ///< which collision, e.g. "two moving particles of radius ..."
+  std::string formula;         ///< the formula with its numbers
+};
+
+/// The shortest collision of a case whose particle, material and contact values are
+/// valid (validate_case checks them first). nullopt when the case cannot have a
+/// collision (fewer than two bodies that can meet, or no moving particle).
+std::optional<ContactTimeScale> shortest_contact(const Case& c);
+
+}  // namespace fbvv::io

@@ -1,0 +1,112 @@
+// Unit tests: DEM system integration (solver/dem/dem_system.hpp).
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include "solver/core/random.hpp"
+#include "solver/dem/dem_system.hpp"
+
+namespace fbvv::dem {
+namespace {
+
+LawPair<contact::LinearSpringDashpot> hooke(double k, double e, double mu) {
+  contact::LinearSpringDashpotParams p;
+  p.normal_stiffness = k;
+  p.tangential_stiffness = 2.0 / 7.0 * k;
+  p.restitution = e;
+  p.tangential_restitution = e;
+  p.friction = mu;
+  return {contact::LinearSpringDashpot(p), contact::LinearSpringDashpot(p)};
+}
+
+DemSettings settings(int dim, double dt, Vec3 g, double l) {
+  DemSettings s;
+  s.dimension = dim;
+  s.time_step = dt;
+  s.gravity = g;
+  s.box.min = Vec3(0, 0, dim == 2 ? -1e-4 : 0);
+  s.box.max = Vec3(l, l, dim == 2 ? 1e-4 : l);
+  return s;
+}
+
+TEST(DemSystem, FreeFallIsExactForConstantAcceleration) {
+  ParticleStore p;
+  p.add(Vec3(0.5, 0.5, 0.5), Vec3(0.1, 0.2, 0.0), Vec3::Zero(), 1e-3, 2500, false);
+  DemSystem sys(p, {}, hooke(100, 0.9, 0.5), settings(3, 1e-4, Vec3(0, -9.81, 0), 1.0));
+  sys.advance(1000);
+  const double t = 0.1;
+  // Exact up to round-off: 1000 additions to |x| ~ 0.5 lose at most ~1000 ulp(0.5) = 1.1e-13.
+  EXPECT_NEAR(sys.particles().position[0].x(), 0.5 + 0.1 * t, 2e-13);
+  EXPECT_NEAR(sys.particles().position[0].y(), 0.5 + 0.2 * t - 0.5 * 9.81 * t * t, 2e-13);
+  EXPECT_NEAR(sys.particles().velocity[0].y(), 0.2 - 9.81 * t, 2e-12);
+}
+
+TEST(DemSystem, HeadOnCollisionConservesMomentum) {
+  ParticleStore p;
+  p.add(Vec3(0.01 - 1.05e-3, 0.01, 0.01), Vec3(0.3, 0, 0), Vec3::Zero(), 1e-3, 2500, false);
+  p.add(Vec3(0.01 + 1.05e-3, 0.01, 0.01), Vec3(-0.1, 0, 0), Vec3::Zero(), 1e-3, 2500, false);
+  DemSystem sys(p, {}, hooke(1000, 0.8, INFINITY), settings(3, 1e-6, Vec3::Zero(), 0.02));
+  const Vec3 p0 = sys.linear_momentum();
+  sys.advance(2000);
+  EXPECT_LT((sys.linear_momentum() - p0).norm(), 1e-18);
+  EXPECT_LT(sys.particles().velocity[0].x(), 0.0);  // they bounced
+}
+
+TEST(DemSystem, TwoDimensionalRunsStayInPlane) {
+  ParticleStore p;
+  Random rng(3);
+  for (int i = 0; i < 30; ++i)
+    p.add(Vec3(0.002 + 0.0025 * (i % 6), 0.002 + 0.0025 * (i / 6), 0),
+          Vec3(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0), Vec3(0, 0, rng.uniform(-50, 50)),
+          1e-3, 2500, false);
+  std::vector<Wall> walls = {{"floor", Vec3::Zero(), Vec3::UnitY(), Vec3::Zero()},
+                             {"left", Vec3::Zero(), Vec3::UnitX(), Vec3::Zero()},
+                             {"right", Vec3(0.02, 0, 0), -Vec3::UnitX(), Vec3::Zero()}};
+  DemSystem sys(p, walls, hooke(1000, 0.5, 0.5), settings(2, 2e-6, Vec3(0, -9.81, 0), 0.02));
+  sys.advance(20000);
+  for (std::size_t i = 0; i < sys.particles().size(); ++i) {
+    EXPECT_EQ(sys.particles().position[i].z(), 0.0);
+    EXPECT_EQ(sys.particles().velocity[i].z(), 0.0);
+    EXPECT_EQ(sys.particles().angular_velocity[i].x(), 0.0);
+    EXPECT_EQ(sys.particles().angular_velocity[i].y(), 0.0);
+    EXPECT_GT(sys.particles().position[i].y(), 0.0);  // the floor holds them
+  }
+}
+
+TEST(DemSystem, ResultsDoNotDependOnThreadCount) {
+  auto run = [](int threads) {
+    ParticleStore p;
+    Random rng(11);
+    for (int i = 0; i < 200; ++i)
+      p.add(Vec3(rng.uniform(0.001, 0.019), rng.uniform(0.001, 0.019), rng.uniform(0.001, 0.019)),
+            Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)), Vec3::Zero(),
+            0.6e-3, 2500, false);
+    std::vector<Wall> walls;
+    for (int k = 0; k < 3; ++k) {
+      walls.push_back({"lo", Vec3::Zero(), Vec3::Unit(k), Vec3::Zero()});
+      walls.push_back({"hi", Vec3(0.02, 0.02, 0.02), -Vec3::Unit(k), Vec3::Zero()});
+    }
+    DemSettings s = settings(3, 1e-6, Vec3(0, -9.81, 0), 0.02);
+    s.threads = threads;
+    s.parallel_threshold = 0;  // really use the threads
+    DemSystem sys(p, walls, hooke(500, 0.7, 0.4), s);
+    sys.advance(3000);
+    return sys.particles().position;
+  };
+  const auto a = run(1);
+  const auto b = run(2);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "particle " << i;
+}
+
+TEST(DemSystem, MovingWallPushesParticle) {
+  ParticleStore p;
+  p.add(Vec3(0.01, 0.0011, 0.01), Vec3::Zero(), Vec3::Zero(), 1e-3, 2500, false);
+  std::vector<Wall> walls = {{"piston", Vec3::Zero(), Vec3::UnitY(), Vec3(0, 0.05, 0)}};
+  DemSystem sys(p, walls, hooke(1000, 0.9, 0.5), settings(3, 1e-6, Vec3::Zero(), 0.02));
+  sys.advance(20000);
+  EXPECT_GT(sys.particles().velocity[0].y(), 0.05);
+}
+
+}  // namespace
+}  // namespace fbvv::dem
