@@ -18,7 +18,7 @@ namespace {
 
 struct GateOptions {
   std::filesystem::path baseline;
-  std::filesystem::path results_dir = "results";
+  std::filesystem::path results_dir = "out/results";
   std::filesystem::path acceptance;
   bool update_baseline = false;
   bool force = false;

@@ -22,7 +22,7 @@ int run_command(const RunCommandOptions& o) {
     fmt::print("{}: valid case '{}'\n", o.case_file, c.name);
     return exit_ok;
   }
-  const std::string out = o.output.empty() ? "results/run/" + c.name : o.output;
+  const std::string out = o.output.empty() ? "out/results/run/" + c.name : o.output;
   sim::RunOptions ro;
   ro.progress = !o.quiet;
   ro.write_snapshots = o.snapshots;
@@ -39,7 +39,7 @@ CommandBody register_run(CLI::App& app) {
       "run", "Run one simulation from a TOML case file (format: docs/case-format.md).");
   sub->add_option("case", opts->case_file, "case file (.toml)")->required();
   sub->add_option("-o,--output", opts->output,
-                  "result folder (default results/run/<case name>); written atomically");
+                  "result folder (default out/results/run/<case name>); written atomically");
   sub->add_flag("-q,--quiet", opts->quiet, "no progress line");
   sub->add_flag("--snapshots", opts->snapshots, "write VTK particle snapshots at output_interval");
   sub->add_flag("--check", opts->check, "only load and validate the case file");

@@ -16,7 +16,7 @@ namespace {
 
 struct VerifyOptions {
   std::vector<std::string> only;
-  std::string output = "results/verification";
+  std::string output = "out/results/verification";
   bool list = false;
 };
 

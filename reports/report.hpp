@@ -9,8 +9,8 @@
 namespace fbvv::report {
 
 struct ReportOptions {
-  std::filesystem::path results_dir = "results";
-  std::filesystem::path out_dir = "report";
+  std::filesystem::path results_dir = "out/results";
+  std::filesystem::path out_dir = "out/report";
   std::string title = "fbvv verification and validation report";
 };
 

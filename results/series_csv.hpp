@@ -1,0 +1,20 @@
+// Series CSV files (docs/metrics.md): one header line of column names joined by ',',
+// then one line per row of %.17g numbers ("nan", "inf", "-inf" for non-finite ones).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "results/results.hpp"
+
+namespace fbvv::results {
+
+/// The CSV text of a series.
+std::string format_series_csv(const Series& s);
+
+/// The rows of a CSV whose header must be exactly `columns`. Throws InputError naming
+/// `file` and the line (and column) that is wrong.
+std::vector<std::vector<double>> parse_series_csv(const std::string& text,
+                                                  const std::vector<std::string>& columns,
+                                                  const std::string& file);
+
+}  // namespace fbvv::results
