@@ -1,0 +1,102 @@
+// CLI tests: `fbvv run` and `fbvv verify` exit codes and outputs (0 ok, 1 a check
+// failed, 2 bad input), and that bad input leaves no result folder behind.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "tests/reports/report_fixtures.hpp"
+#include "tests/reports/run_cli.hpp"
+
+namespace fbvv::report::testing {
+namespace {
+
+void write(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+const char* kGoodCase = R"(name = "pair"
+[simulation]
+dimension = 3
+time_step = 1e-6
+end_time = 1e-4
+gravity = [0, 0, 0]
+[domain]
+min = [-0.01, -0.01, -0.01]
+max = [0.01, 0.01, 0.01]
+[material]
+density = 7800
+[contact]
+model = "linear"
+normal_stiffness = 800
+restitution = 0.9
+friction = inf
+[[particles.list]]
+position = [-0.00011, 0, 0]
+velocity = [0.25, 0, 0]
+radius = 1e-4
+[[particles.list]]
+position = [0.00011, 0, 0]
+velocity = [-0.25, 0, 0]
+radius = 1e-4
+)";
+
+TEST(RunCli, GoodCaseWritesResults) {
+  ScratchDir tmp;
+  write(tmp.path() / "case.toml", kGoodCase);
+  const auto r = run_cli({FBVV_EXE, "run", "case.toml", "-o", "res", "-q"}, tmp.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(tmp.path() / "res" / "metrics.json"));
+  EXPECT_TRUE(std::filesystem::exists(tmp.path() / "res" / "series" / "energy.csv"));
+}
+
+TEST(RunCli, UnknownKeyIsExitTwoNamingTheKeyAndNoOutput) {
+  ScratchDir tmp;
+  write(tmp.path() / "case.toml", std::string(kGoodCase) + "[output]\nsnapshot = true\n");
+  const auto r = run_cli({FBVV_EXE, "run", "case.toml", "-o", "res", "-q"}, tmp.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("output.snapshot"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "res"));
+}
+
+TEST(RunCli, UnstableTimeStepIsExitTwo) {
+  ScratchDir tmp;
+  std::string text = kGoodCase;
+  text.replace(text.find("time_step = 1e-6"), 16, "time_step = 5e-6");
+  write(tmp.path() / "case.toml", text);
+  const auto r = run_cli({FBVV_EXE, "run", "case.toml", "-o", "res", "-q"}, tmp.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("simulation.time_step"), std::string::npos) << r.err;
+}
+
+TEST(RunCli, MissingFileIsExitTwo) {
+  ScratchDir tmp;
+  const auto r = run_cli({FBVV_EXE, "run", "nope.toml"}, tmp.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nope.toml"), std::string::npos) << r.err;
+}
+
+TEST(RunCli, EveryCommandHasHelp) {
+  ScratchDir tmp;
+  for (const char* cmd : {"run", "verify", "report", "gate"}) {
+    const auto r = run_cli({FBVV_EXE, cmd, "--help"}, tmp.path());
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
+  }
+}
+
+TEST(VerifyCli, UnknownCaseIsExitTwoListingTheCases) {
+  ScratchDir tmp;
+  const auto r = run_cli({FBVV_EXE, "verify", "--only", "no-such-case"}, tmp.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("contact-hooke"), std::string::npos) << r.err;
+}
+
+TEST(VerifyCli, PassingCaseWritesMetrics) {
+  ScratchDir tmp;
+  const auto r = run_cli({FBVV_EXE, "verify", "--only", "neck-growth", "-o", "v"}, tmp.path());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(std::filesystem::exists(tmp.path() / "v" / "neck-growth" / "metrics.json"));
+}
+
+}  // namespace
+}  // namespace fbvv::report::testing
