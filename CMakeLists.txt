@@ -12,7 +12,6 @@ endif()
 
 option(FBVV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FBVV_BUILD_TESTS "Build the GoogleTest unit tests" ON)
-option(FBVV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -64,6 +63,9 @@ fbvv_library(fluid    DIR solver/fluid    DEPS fbvv_core)
 fbvv_library(coupling DIR solver/coupling DEPS fbvv_core fbvv_fluid fbvv_dem)
 fbvv_library(sim      DIR solver/sim      DEPS fbvv_io fbvv_dem fbvv_analysis fbvv_coupling fbvv_results)
 
+# Throughput benchmark cases (fbvv bench).
+fbvv_library(bench    DIR bench           DEPS fbvv_sim)
+
 # Report and gate: results files in, figures/pages/verdicts out. No solver link.
 fbvv_library(report   DIR reports         DEPS fbvv_results fmt::fmt toml11::toml11)
 
@@ -75,11 +77,7 @@ target_include_directories(fbvv_verification PUBLIC ${CMAKE_SOURCE_DIR})
 
 file(GLOB FBVV_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(fbvv ${FBVV_APP_SOURCES})
-target_link_libraries(fbvv PRIVATE fbvv_verification fbvv_sim fbvv_report CLI11::CLI11 fmt::fmt)
+target_link_libraries(fbvv PRIVATE fbvv_verification fbvv_sim fbvv_bench fbvv_report CLI11::CLI11 fmt::fmt)
 
 enable_testing()
 include(cmake/tests.cmake)
-
-if(FBVV_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()

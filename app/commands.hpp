@@ -19,5 +19,6 @@ CommandBody register_run(CLI::App& app);
 CommandBody register_verify(CLI::App& app);
 CommandBody register_report(CLI::App& app);
 CommandBody register_gate(CLI::App& app);
+CommandBody register_bench(CLI::App& app);
 
 }  // namespace fbvv::app

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add(register_verify);
   add(register_report);
   add(register_gate);
+  add(register_bench);
 
   try {
     app.parse(argc, argv);

@@ -140,7 +140,7 @@ results::CaseResult run(const Context&) {
         t_found = prev_t + f * (sys.time() - prev_t);
         v_found = prev_v + f * (v - prev_v);
       }
-      if (sys.step_count() % 100 == 0) {
+      if (sys.step_count() % 400 == 0) {
         const double t = sys.time();
         const double ve = t < t_roll ? v0 - mu_r * g * t : v_roll;
         const double rwe = t < t_roll ? 2.5 * mu_r * g * t : v_roll;

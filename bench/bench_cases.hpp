@@ -1,0 +1,29 @@
+// Named throughput benchmark cases (issue "performance"): the Kuwagi 2000 steel-shot
+// bed (Table 1: d = 200 um, rho = 7800 kg/m^3, k = 800 N/m, e = 0.9, dt = 1e-6 s) in
+// the configurations the DEM core is measured on. Each case builds a ready, settled
+// system; the timed part is `steps` steps of it.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "solver/dem/dem_system.hpp"
+#include "solver/io/case.hpp"
+
+namespace fbvv::bench {
+
+struct BenchCase {
+  std::string name;         ///< e.g. "settled-2d", "settled-3d-28k"
+  std::string description;
+  io::Case config;          ///< the physical case (also what peer-code decks reproduce)
+  std::size_t settle_steps = 0;  ///< untimed steps that settle the bed before timing
+  std::size_t steps = 20000;     ///< timed steps
+  int tiles = 1;                 ///< 3D: the settled 7000-shot cell tiled tiles x tiles
+};
+
+/// All benchmark cases, in report order.
+std::vector<BenchCase> all_bench_cases();
+
+/// The case's particle bed: built from config (lattice start), then settled.
+dem::DemSystem prepare_bench_system(const BenchCase& c, int threads);
+
+}  // namespace fbvv::bench
