@@ -6,6 +6,7 @@
 
 #include "solver/contact/hertz_mindlin.hpp"
 #include "solver/contact/linear_spring_dashpot.hpp"
+#include "solver/contact/sintering_linear.hpp"
 
 namespace fbvv::dem {
 
@@ -17,8 +18,12 @@ struct LawPair {
   double elastic_energy(const contact::ContactGeometry& g, const Vec3& s, bool is_wall) const;
 };
 
-using ContactLaws =
-    std::variant<LawPair<contact::LinearSpringDashpot>, LawPair<contact::HertzMindlin>>;
+/// Linear spring–dashpot + solid bridge (+ optional vdW): Kuwagi 2000 sintering runs.
+/// Its pairs interact at negative overlap (vdW up to h_max, bonded necks).
+using SinteringLaws = LawPair<contact::SinteringLinear>;
+
+using ContactLaws = std::variant<LawPair<contact::LinearSpringDashpot>,
+                                 LawPair<contact::HertzMindlin>, SinteringLaws>;
 
 template <>
 inline double LawPair<contact::LinearSpringDashpot>::elastic_energy(
@@ -30,11 +35,21 @@ inline double LawPair<contact::LinearSpringDashpot>::elastic_energy(
 
 template <>
 inline double LawPair<contact::HertzMindlin>::elastic_energy(const contact::ContactGeometry& g,
-                                                              const Vec3& s, bool is_wall) const {
+                                                             const Vec3& s, bool is_wall) const {
   const auto& p = (is_wall ? wall : particle).params();
   const double k = contact::hertz_constant(p.effective_youngs_modulus, g.reduced_radius);
   const double s_t = 8.0 * p.effective_shear_modulus * std::sqrt(g.reduced_radius * g.overlap);
   return 0.4 * k * std::pow(g.overlap, 2.5) + 0.5 * s_t * s.squaredNorm();
+}
+
+/// Spring energy of the bulk spring–dashpot (also in tension while bonded); the vdW
+/// potential is not included.
+template <>
+inline double LawPair<contact::SinteringLinear>::elastic_energy(const contact::ContactGeometry& g,
+                                                                const Vec3& s, bool is_wall) const {
+  const auto& p = (is_wall ? wall : particle).spring_params();
+  return 0.5 * p.normal_stiffness * g.overlap * g.overlap +
+         0.5 * p.tangential_stiffness * s.squaredNorm();
 }
 
 }  // namespace fbvv::dem

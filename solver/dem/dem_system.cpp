@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace fbvv::dem {
 
@@ -20,7 +21,15 @@ DemSystem::DemSystem(ParticleStore particles, std::vector<Wall> walls, ContactLa
   }
   list_settings_.skin = settings_.skin;
   list_settings_.dimension = settings_.dimension;
-  list_settings_.interaction_range = 0.0;
+  // Laws acting at negative overlap (vdW up to h_max) widen the neighbour search.
+  list_settings_.interaction_range = std::visit(
+      [](const auto& laws) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(laws)>, SinteringLaws>)
+          return laws.particle.range();
+        else
+          return 0.0;
+      },
+      laws_);
   if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
   if (settings_.dimension == 2)
     for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -53,8 +62,8 @@ contact::ContactGeometry DemSystem::pair_geometry(std::size_t i, std::size_t j, 
   g.reduced_mass = inv_sum > 0 ? 1.0 / inv_sum : 0.5 * (p.mass[i] + p.mass[j]);
   g.particle_mass = 0.5 * (p.mass[i] + p.mass[j]);
   g.reduced_radius = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-  const Vec3 spin = p.radius[i] * p.angular_velocity_predicted[i] +
-                    p.radius[j] * p.angular_velocity_predicted[j];
+  const Vec3 spin =
+      p.radius[i] * p.angular_velocity_predicted[i] + p.radius[j] * p.angular_velocity_predicted[j];
   g.relative_velocity = p.velocity_predicted[i] - p.velocity_predicted[j] + spin.cross(g.normal);
   const Vec3 spin_half = p.radius[i] * p.angular_velocity[i] + p.radius[j] * p.angular_velocity[j];
   g.relative_velocity_half = p.velocity[i] - p.velocity[j] + spin_half.cross(g.normal);
@@ -85,6 +94,7 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
   const auto n_pairs = static_cast<std::ptrdiff_t>(neighbors_.pair_count());
   const PeriodicBox& box = settings_.box;
   const std::ptrdiff_t parallel_min = settings_.parallel_threshold;
+  constexpr bool kSintering = std::is_same_v<Law, contact::SinteringLinear>;
 
   // 1. Pair forces, one list entry at a time: each entry and its history belong to
   //    exactly one iteration, so this loop has no write conflicts.
@@ -97,20 +107,38 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
     const Vec3 d = box.separation(p.position[i], p.position[j]);
     const double rsum = p.radius[i] + p.radius[j];
     const double dist2 = d.squaredNorm();
-    if (dist2 >= rsum * rsum) {
-      if (state.in_contact) state.reset();
-      out = PairForce{};
-      continue;
+    if constexpr (kSintering) {
+      // Touching, within the vdW range, or held by a neck (also at negative overlap).
+      const double dist = std::sqrt(dist2);
+      if (!laws.particle.acts(dist - rsum, state.neck)) {
+        if (state.active()) state.reset();
+        out = PairForce{};
+        continue;
+      }
+      const contact::ContactGeometry g = pair_geometry(i, j, d, dist);
+      const contact::SolidBridgeForce f =
+          laws.particle.evaluate(g, state.tangential_spring, state.neck, time_, dt);
+      state.in_contact = g.overlap > 0.0;
+      out.force = f.contact.force;
+      out.n_cross_ft = g.normal.cross(f.contact.tangential_force);
+      out.overlap = g.overlap;
+      out.normal_force = f.contact.normal_force;
+    } else {
+      if (dist2 >= rsum * rsum) {
+        if (state.in_contact) state.reset();
+        out = PairForce{};
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      contact::ContactGeometry g = pair_geometry(i, j, d, dist);
+      g.first_step = !state.in_contact;
+      const contact::ContactForce f = laws.particle.evaluate(g, state.tangential_spring, dt);
+      state.in_contact = true;
+      out.force = f.force;
+      out.n_cross_ft = g.normal.cross(f.tangential_force);
+      out.overlap = g.overlap;
+      out.normal_force = f.normal_force;
     }
-    const double dist = std::sqrt(dist2);
-    contact::ContactGeometry g = pair_geometry(i, j, d, dist);
-    g.first_step = !state.in_contact;
-    const contact::ContactForce f = laws.particle.evaluate(g, state.tangential_spring, dt);
-    state.in_contact = true;
-    out.force = f.force;
-    out.n_cross_ft = g.normal.cross(f.tangential_force);
-    out.overlap = g.overlap;
-    out.normal_force = f.normal_force;
   }
 
   // 2. Gather per particle in a fixed order (row entries, then transposed entries),
@@ -141,21 +169,39 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
       PairState& state = walls_.state[w * n + i];
       PairForce& out = wall_force_[w * n + i];
       const double distance = wall.distance(p.position[i], time_next);
-      if (distance >= p.radius[i]) {
-        if (state.in_contact) state.reset();
-        out = PairForce{};
-        continue;
+      if constexpr (kSintering) {
+        if (!laws.wall.acts(distance - p.radius[i], state.neck)) {
+          if (state.active()) state.reset();
+          out = PairForce{};
+          continue;
+        }
+        const contact::ContactGeometry g = wall_geometry(i, wall, distance);
+        const contact::SolidBridgeForce cf =
+            laws.wall.evaluate(g, state.tangential_spring, state.neck, time_next, dt);
+        state.in_contact = g.overlap > 0.0;
+        out.force = cf.contact.force;
+        out.n_cross_ft = g.normal.cross(cf.contact.tangential_force);
+        out.overlap = g.overlap;
+        out.normal_force = cf.contact.normal_force;
+        f += out.force;
+        t += (p.radius[i] - arm_shift * g.overlap) * out.n_cross_ft;
+      } else {
+        if (distance >= p.radius[i]) {
+          if (state.in_contact) state.reset();
+          out = PairForce{};
+          continue;
+        }
+        contact::ContactGeometry g = wall_geometry(i, wall, distance);
+        g.first_step = !state.in_contact;
+        const contact::ContactForce cf = laws.wall.evaluate(g, state.tangential_spring, dt);
+        state.in_contact = true;
+        out.force = cf.force;
+        out.n_cross_ft = g.normal.cross(cf.tangential_force);
+        out.overlap = g.overlap;
+        out.normal_force = cf.normal_force;
+        f += cf.force;
+        t += (p.radius[i] - arm_shift * g.overlap) * out.n_cross_ft;
       }
-      contact::ContactGeometry g = wall_geometry(i, wall, distance);
-      g.first_step = !state.in_contact;
-      const contact::ContactForce cf = laws.wall.evaluate(g, state.tangential_spring, dt);
-      state.in_contact = true;
-      out.force = cf.force;
-      out.n_cross_ft = g.normal.cross(cf.tangential_force);
-      out.overlap = g.overlap;
-      out.normal_force = cf.normal_force;
-      f += cf.force;
-      t += (p.radius[i] - arm_shift * g.overlap) * out.n_cross_ft;
     }
     if (two_d) {
       f.z() = 0;
@@ -212,7 +258,9 @@ double DemSystem::elastic_energy(const LawPair<Law>& laws) const {
   const auto& p = particles_;
   double e = 0;
   for (std::size_t k = 0; k < neighbors_.pair_count(); ++k) {
-    if (pair_force_.size() <= k || pair_force_[k].overlap <= 0) continue;
+    if (pair_force_.size() <= k) continue;
+    const bool bonded = neighbors_.state(k).neck.bonded;  // bonded necks store energy in tension
+    if (pair_force_[k].overlap <= 0 && !bonded) continue;
     const std::size_t i = neighbors_.owner(k), j = neighbors_.partner(k);
     const Vec3 d = settings_.box.separation(p.position[i], p.position[j]);
     const auto g = pair_geometry(i, j, d, d.norm());
@@ -222,7 +270,7 @@ double DemSystem::elastic_energy(const LawPair<Law>& laws) const {
   for (std::size_t w = 0; w < walls_.walls.size(); ++w)
     for (std::size_t i = 0; i < n; ++i) {
       const double distance = walls_.walls[w].distance(p.position[i], time_);
-      if (distance >= p.radius[i]) continue;
+      if (distance >= p.radius[i] && !walls_.state[w * n + i].neck.bonded) continue;
       const auto g = wall_geometry(i, walls_.walls[w], distance);
       e += laws.elastic_energy(g, walls_.state[w * n + i].tangential_spring, true);
     }

@@ -44,8 +44,10 @@ void NeighborList::build(const ParticleStore& p, const PeriodicBox& box,
     if (k == 2 && s.dimension == 2) break;
     if (box.periodic[k] && len[k] < 2 * cutoff)
       throw InputError("domain: periodic length in direction " + std::to_string(k) + " (" +
-                       std::to_string(len[k]) + " m) must be at least twice the interaction "
-                       "cut-off (" + std::to_string(cutoff) + " m)");
+                       std::to_string(len[k]) +
+                       " m) must be at least twice the interaction "
+                       "cut-off (" +
+                       std::to_string(cutoff) + " m)");
     nc[k] = std::max(1, static_cast<int>(std::floor(len[k] / cutoff)));
   }
   // A sparse system in a large box must not allocate a huge empty grid: coarsen
@@ -82,6 +84,7 @@ void NeighborList::build(const ParticleStore& p, const PeriodicBox& box,
 
   // Candidate pairs from the neighbouring cells (deduplicated: with few cells in a
   // periodic direction several offsets map to the same cell).
+  const bool had_rows = offset_.size() == n + 1;
   new_offset_.assign(n + 1, 0);
   new_partner_.clear();
   std::vector<std::uint32_t> row;
@@ -115,14 +118,20 @@ void NeighborList::build(const ParticleStore& p, const PeriodicBox& box,
         const double reach = p.radius[i] + p.radius[j] + s.interaction_range + s.skin;
         if (box.separation(xi, p.position[j]).squaredNorm() < reach * reach) row.push_back(j);
       }
+    // Pairs whose history is active (touching, or held by a sintering neck at any
+    // separation) stay in the list even beyond the search reach.
+    if (had_rows)
+      for (std::uint32_t a = offset_[i]; a < offset_[i + 1]; ++a)
+        if (state_[a].active()) row.push_back(partner_[a]);
     std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
     new_partner_.insert(new_partner_.end(), row.begin(), row.end());
     new_offset_[i + 1] = static_cast<std::uint32_t>(new_partner_.size());
   }
 
   // Carry history over: merge old and new rows (both sorted by partner).
   new_state_.assign(new_partner_.size(), PairState{});
-  if (offset_.size() == n + 1) {
+  if (had_rows) {
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t a = offset_[i], a_end = offset_[i + 1];
       std::uint32_t b = new_offset_[i], b_end = new_offset_[i + 1];

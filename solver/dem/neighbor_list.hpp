@@ -2,7 +2,8 @@
 // lives alongside it.
 //
 // The list is a half list in CSR form: for particle i, partners j > i with
-// |x_j - x_i| < R_i + R_j + range + skin, sorted by j. Per-pair history
+// |x_j - x_i| < R_i + R_j + range + skin, plus the pairs whose history is active()
+// (e.g. bonded by a sintering neck, at any separation), sorted by j. Per-pair history
 // (PairState) is stored at the same index as the list entry, so the force loop
 // reads it without any look-up; on rebuild the history of pairs present in both
 // lists is carried over by a merge of the two sorted rows (no hashing).

@@ -1,7 +1,10 @@
 // Per-contact history carried from step to step: the tangential spring (Mindlin /
-// Tsuji incremental displacement). It lives in the contact table, keyed by the
-// particle pair, and survives neighbour-list rebuilds.
+// Tsuji incremental displacement) and, for the sintering law, the neck state
+// (Kuwagi 2000 Eq. 5-20: neck time, radius, collision clock, bonded flag). It lives in
+// the contact table, keyed by the particle pair, and survives neighbour-list rebuilds
+// while active(): touching, or held by a neck at negative overlap.
 #pragma once
+#include "solver/contact/solid_bridge.hpp"
 #include "solver/core/vec.hpp"
 
 namespace fbvv::dem {
@@ -9,12 +12,14 @@ namespace fbvv::dem {
 struct PairState {
   Vec3 tangential_spring = Vec3::Zero();  ///< accumulated tangential displacement [m]
   bool in_contact = false;                ///< touching at the last force evaluation
+  contact::NeckState neck;                ///< sintering neck (unused by the other laws)
 
   /// True when the state carries history worth keeping across a rebuild.
-  bool active() const { return in_contact; }
+  bool active() const { return in_contact || neck.active(); }
   void reset() {
     tangential_spring.setZero();
     in_contact = false;
+    neck = contact::NeckState{};
   }
 };
 

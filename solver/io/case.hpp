@@ -15,16 +15,16 @@
 namespace fbvv::io {
 
 struct SimulationSettings {
-  int dimension = 3;            ///< 2 = one particle layer in the x–y plane (z frozen), or 3
-  double time_step = 1e-6;      ///< dt [s], > 0
-  double end_time = 0.0;        ///< [s], > 0
-  double output_interval = 0;   ///< [s] between series rows / snapshots; 0 = only the end
+  int dimension = 3;                 ///< 2 = one particle layer in the x–y plane (z frozen), or 3
+  double time_step = 1e-6;           ///< dt [s], > 0
+  double end_time = 0.0;             ///< [s], > 0
+  double output_interval = 0;        ///< [s] between series rows / snapshots; 0 = only the end
   Vec3 gravity = Vec3(0, -9.81, 0);  ///< [m/s^2]
-  std::uint64_t seed = 1;       ///< RNG seed for random insertion
+  std::uint64_t seed = 1;            ///< RNG seed for random insertion
   /// Stability rule: dt <= t_contact / min_steps_per_contact, t_contact the duration of
   /// the shortest binary collision the case can have (see docs/case-format.md).
   double min_steps_per_contact = 10.0;
-  int threads = 0;              ///< OpenMP threads; 0 = OMP default
+  int threads = 0;  ///< OpenMP threads; 0 = OMP default
 };
 
 struct Domain {
@@ -36,9 +36,9 @@ struct Domain {
 /// An infinite plane wall; particles live on the side `normal` points to.
 struct PlaneWall {
   std::string name;
-  Vec3 point = Vec3::Zero();   ///< a point on the plane [m]
-  Vec3 normal = Vec3::UnitY(); ///< unit normal into the domain
-  Vec3 velocity = Vec3::Zero();///< rigid translation of the wall [m/s] (shaken walls)
+  Vec3 point = Vec3::Zero();     ///< a point on the plane [m]
+  Vec3 normal = Vec3::UnitY();   ///< unit normal into the domain
+  Vec3 velocity = Vec3::Zero();  ///< rigid translation of the wall [m/s] (shaken walls)
 };
 
 struct Material {
@@ -61,25 +61,64 @@ enum class TorqueArm { radius, contact_point };
 struct ContactSettings {
   ContactModel model = ContactModel::linear_spring_dashpot;
   // Linear spring–dashpot (Tsuji; Kuwagi K34–K37)
-  double normal_stiffness = 0;          ///< k_n [N/m] > 0
-  double tangential_stiffness = 0;      ///< k_t [N/m] >= 0 (default 2/7 k_n)
+  double normal_stiffness = 0;      ///< k_n [N/m] > 0
+  double tangential_stiffness = 0;  ///< k_t [N/m] >= 0 (default 2/7 k_n)
   // Both models
-  double restitution = 1.0;             ///< e in (0, 1]
-  double tangential_restitution = -1;   ///< e_t for the tangential dashpot; <0 = same as e
+  double restitution = 1.0;            ///< e in (0, 1]
+  double tangential_restitution = -1;  ///< e_t for the tangential dashpot; <0 = same as e
   double friction = std::numeric_limits<double>::infinity();  ///< mu >= 0, inf = never slides
-  double wall_friction = -1;            ///< < 0: same as friction
+  double wall_friction = -1;                                  ///< < 0: same as friction
   DampingMass damping_mass = DampingMass::reduced;
   TorqueArm torque_arm = TorqueArm::radius;
   /// Hertz stability check: approach speed of the reference collision [m/s].
   double reference_impact_velocity = 1.0;
 };
 
+/// Solid-bridge sintering (Kuwagi 2000 §2.3.3, Eq. 5-20; defaults: Table 1, Case 1).
+/// Needs contact.model = "linear" and material.youngs_modulus (Hertz time, K11-K13).
+enum class SinteringRoughness { smooth, three_micro_contacts, nine_micro_contacts, custom };
+enum class SinteringMechanism { surface_diffusion, volume_diffusion };
+enum class NeckClockMode { paper, exact };
+
+struct SinteringSettings {
+  bool enabled = false;
+  double start_time = 0.5;             ///< necks form after this time [s], >= 0
+  double temperature = 1273.0;         ///< T [K] > 0
+  double surface_tension = 1.72;       ///< gamma_s [N/m] > 0
+  double lattice_constant = 2.89e-10;  ///< delta [m] > 0
+  double tensile_strength = 4.0e6;     ///< sigma_neck [Pa] > 0 (K19)
+  double shear_strength = 1.6e7;       ///< tau_neck [Pa] > 0 (K20)
+  SinteringMechanism mechanism = SinteringMechanism::surface_diffusion;
+  double diffusivity = 0;  ///< D [m^2/s]; 0 = iron's K7 Arrhenius law (surface diffusion)
+  SinteringRoughness roughness = SinteringRoughness::smooth;
+  int micro_contacts = 1;            ///< n_c >= 1 (custom roughness)
+  double curvature_radius = 100e-6;  ///< a [m] > 0 (smooth / custom)
+  double grain_radius = 10e-6;       ///< r_g [m] > 0 (three/nine micro-contacts)
+  NeckClockMode clock = NeckClockMode::paper;
+  bool clock_catch_up = false;                                           ///< K15
+  double wall_youngs_modulus = std::numeric_limits<double>::infinity();  ///< [Pa] (inf: rigid)
+  double wall_poisson_ratio = 0.28;
+};
+
+enum class CohesionModel { none, van_der_waals };
+
+/// Van der Waals cohesion (S2 Table 3 Eq. 5-6, Table 5). Needs contact.model = "linear".
+struct CohesionSettings {
+  CohesionModel model = CohesionModel::none;
+  double hamaker_constant = -1;    ///< H [J] >= 0; < 0: derived from bond_number
+  double bond_number = -1;         ///< Bo_g >= 0 (instead of hamaker_constant)
+  double reference_diameter = 0;   ///< d_ref [m] > 0 of the Bond number
+  double min_separation = 0.5e-9;  ///< h_min [m] > 0
+  double max_separation = 15e-6;   ///< h_max [m] > h_min, finite
+  bool walls_cohesive = false;     ///< particle–wall vdW on
+};
+
 struct ParticleSpec {
   Vec3 position = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
-  double radius = 0;  ///< [m] > 0
-  bool fixed = false; ///< held in place (packed beds)
+  double radius = 0;   ///< [m] > 0
+  bool fixed = false;  ///< held in place (packed beds)
 };
 
 enum class SizeDistribution { constant, uniform, gaussian, discrete };
@@ -89,38 +128,40 @@ enum class SizeDistribution { constant, uniform, gaussian, discrete };
 struct RandomInsertion {
   std::size_t count = 0;
   SizeDistribution distribution = SizeDistribution::constant;
-  double diameter = 0;        ///< constant: d [m]; gaussian: mean
-  double diameter_std = 0;    ///< gaussian standard deviation [m]
-  double diameter_min = 0;    ///< uniform / gaussian truncation [m]
+  double diameter = 0;      ///< constant: d [m]; gaussian: mean
+  double diameter_std = 0;  ///< gaussian standard deviation [m]
+  double diameter_min = 0;  ///< uniform / gaussian truncation [m]
   double diameter_max = 0;
   std::vector<double> class_diameters;  ///< discrete: class diameters [m]
   std::vector<double> class_fractions;  ///< discrete: number fractions, sum 1
   Vec3 region_min = Vec3::Zero();
   Vec3 region_max = Vec3::Zero();
-  Vec3 velocity = Vec3::Zero();         ///< mean initial velocity [m/s]
-  double velocity_spread = 0;           ///< uniform random component amplitude [m/s]
-  std::size_t max_attempts = 1000;      ///< per particle before the insertion fails
+  Vec3 velocity = Vec3::Zero();     ///< mean initial velocity [m/s]
+  double velocity_spread = 0;       ///< uniform random component amplitude [m/s]
+  std::size_t max_attempts = 1000;  ///< per particle before the insertion fails
 };
 
 struct ParticleSettings {
-  std::vector<ParticleSpec> list;       ///< explicit particles
+  std::vector<ParticleSpec> list;         ///< explicit particles
   std::optional<RandomInsertion> random;  ///< added after the explicit list
 };
 
 struct OutputSettings {
-  bool snapshots = false;   ///< write particle snapshots (VTK) at output_interval
-  bool energy_series = true;///< kinetic energy, momentum vs time
+  bool snapshots = false;     ///< write particle snapshots (VTK) at output_interval
+  bool energy_series = true;  ///< kinetic energy, momentum vs time
 };
 
 struct Case {
   std::string name;
-  std::string source_path;   ///< file it came from ("" if built in code)
-  std::string source_sha256; ///< hash of the file bytes
+  std::string source_path;    ///< file it came from ("" if built in code)
+  std::string source_sha256;  ///< hash of the file bytes
   SimulationSettings simulation;
   Domain domain;
   std::vector<PlaneWall> walls;
   Material material;
   ContactSettings contact;
+  SinteringSettings sintering;
+  CohesionSettings cohesion;
   ParticleSettings particles;
   OutputSettings output;
 };

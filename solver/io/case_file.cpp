@@ -11,9 +11,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "results/results.hpp"
 #include "solver/core/error.hpp"
 #include "solver/io/case_validation.hpp"
-#include "results/results.hpp"
 #include "solver/io/toml_reader.hpp"
 
 namespace fbvv::io {
@@ -290,6 +290,92 @@ ParticleSettings read_particles(TableReader t, const Domain& domain, int dimensi
   return p;
 }
 
+SinteringSettings read_sintering(TableReader t) {
+  SinteringSettings s;
+  s.enabled = t.boolean("enabled").value_or(true);
+  s.start_time = t.number("start_time", Infinity::allowed).value_or(s.start_time);
+  s.temperature = t.number("temperature").value_or(s.temperature);
+  s.surface_tension = t.number("surface_tension").value_or(s.surface_tension);
+  s.lattice_constant = t.number("lattice_constant").value_or(s.lattice_constant);
+  s.tensile_strength = t.number("tensile_strength").value_or(s.tensile_strength);
+  s.shear_strength = t.number("shear_strength").value_or(s.shear_strength);
+  const std::string mech =
+      t.choice("mechanism", {"surface_diffusion", "volume_diffusion"}, "surface_diffusion");
+  s.mechanism = mech == "surface_diffusion" ? SinteringMechanism::surface_diffusion
+                                            : SinteringMechanism::volume_diffusion;
+  if (auto d = t.number("diffusivity")) {
+    s.diffusivity = *d;
+  } else if (s.mechanism == SinteringMechanism::volume_diffusion) {
+    t.missing("diffusivity",
+              "the volume diffusivity D_v [m^2/s] (iron's K7 law is a surface diffusivity)");
+  }
+  const std::string rough = t.choice(
+      "roughness", {"smooth", "three_micro_contacts", "nine_micro_contacts", "custom"}, "smooth");
+  s.roughness = rough == "smooth"                 ? SinteringRoughness::smooth
+                : rough == "three_micro_contacts" ? SinteringRoughness::three_micro_contacts
+                : rough == "nine_micro_contacts"  ? SinteringRoughness::nine_micro_contacts
+                                                  : SinteringRoughness::custom;
+  const std::string why = fmt::format("roughness = \"{}\" does not use it", rough);
+  if (s.roughness == SinteringRoughness::custom) {
+    const auto nc = read_integer_at_least(t, "micro_contacts", 1, "micro-contacts n_c");
+    if (!nc) t.missing("micro_contacts", "the number of micro-contacts n_c >= 1");
+    s.micro_contacts = static_cast<int>(std::min<std::int64_t>(*nc, 1000000));
+    s.curvature_radius =
+        t.required_number("curvature_radius", "the micro-contact curvature radius a [m]");
+    t.forbid("grain_radius", why);
+  } else if (s.roughness == SinteringRoughness::smooth) {
+    s.curvature_radius = t.number("curvature_radius").value_or(s.curvature_radius);
+    t.forbid("micro_contacts", why);
+    t.forbid("grain_radius", why);
+  } else {
+    s.grain_radius = t.number("grain_radius").value_or(s.grain_radius);
+    t.forbid("micro_contacts", why);
+    t.forbid("curvature_radius", why + " (a = grain_radius)");
+  }
+  const std::string clock = t.choice("clock", {"paper", "exact"}, "paper");
+  s.clock = clock == "paper" ? NeckClockMode::paper : NeckClockMode::exact;
+  s.clock_catch_up = t.boolean("k15_catch_up").value_or(false);
+  s.wall_youngs_modulus =
+      t.number("wall_youngs_modulus", Infinity::allowed).value_or(s.wall_youngs_modulus);
+  s.wall_poisson_ratio = t.number("wall_poisson_ratio").value_or(s.wall_poisson_ratio);
+  t.finish();
+  return s;
+}
+
+CohesionSettings read_cohesion(TableReader t) {
+  CohesionSettings c;
+  const std::string model = t.choice("model", {"none", "van_der_waals"}, "none");
+  c.model = model == "none" ? CohesionModel::none : CohesionModel::van_der_waals;
+  if (c.model == CohesionModel::none) {
+    for (const char* k : {"hamaker_constant", "bond_number", "reference_diameter", "h_min", "h_max",
+                          "walls_cohesive"})
+      t.forbid(k, "cohesion.model = \"none\" does not use it");
+    t.finish();
+    return c;
+  }
+  const auto h = t.number("hamaker_constant");
+  const auto bo = t.number("bond_number");
+  if (h && bo)
+    t.fail("bond_number", "both hamaker_constant and bond_number are given; give exactly one");
+  if (!h && !bo)
+    t.missing("hamaker_constant",
+              "the Hamaker constant H [J], or bond_number with reference_diameter");
+  if (h) {
+    if (*h < 0) t.fail("hamaker_constant", fmt::format("found {:.6g}; allowed: H >= 0 [J]", *h));
+    c.hamaker_constant = *h;
+    t.forbid("reference_diameter", "it belongs to bond_number");
+  } else {
+    c.bond_number = *bo;
+    c.reference_diameter = t.required_number("reference_diameter",
+                                             "the diameter d_ref [m] of the granular Bond number");
+  }
+  c.min_separation = t.number("h_min").value_or(c.min_separation);
+  c.max_separation = t.number("h_max").value_or(c.max_separation);
+  c.walls_cohesive = t.boolean("walls_cohesive").value_or(false);
+  t.finish();
+  return c;
+}
+
 OutputSettings read_output(TableReader t) {
   OutputSettings o;
   o.snapshots = t.boolean("snapshots").value_or(o.snapshots);
@@ -312,6 +398,8 @@ Case load(const std::string& text, const std::string& origin) {
   c.contact = read_contact(root.required_table("contact", "the contact law and its constants"));
   c.material =
       read_material(root.required_table("material", "the particle material"), c.contact.model);
+  if (auto st = root.table("sintering")) c.sintering = read_sintering(*st);
+  if (auto ct = root.table("cohesion")) c.cohesion = read_cohesion(*ct);
   c.particles = read_particles(
       root.required_table("particles", "[[particles.list]] entries and/or [particles.random]"),
       c.domain, dim);

@@ -226,6 +226,59 @@ void check_contact(const Case& c, const Checker& ck) {
              fmt::format("found {}; allowed: a speed > 0 [m/s]", num(k.reference_impact_velocity)));
 }
 
+void check_sintering(const Case& c, const Checker& ck) {
+  const auto& s = c.sintering;
+  if (!s.enabled) return;
+  ck.require(c.contact.model == ContactModel::linear_spring_dashpot, "sintering.enabled",
+             "sintering needs contact.model = \"linear\" (the bonded contact is Kuwagi's "
+             "linear spring-dashpot, K34-K37)");
+  ck.require(c.material.youngs_modulus > 0, "material.youngs_modulus",
+             "[sintering] needs a Young's modulus > 0 [Pa] for the Hertz collision time of the "
+             "neck clock (Kuwagi K11-K13)");
+  ck.require(!std::isnan(s.start_time) && s.start_time >= 0, "sintering.start_time",
+             fmt::format("found {}; allowed: a time >= 0 [s] (inf: never)", num(s.start_time)));
+  ck.positive(s.temperature, "sintering.temperature", "the temperature T [K]");
+  ck.positive(s.surface_tension, "sintering.surface_tension", "gamma_s [N/m]");
+  ck.positive(s.lattice_constant, "sintering.lattice_constant", "delta [m]");
+  ck.positive(s.tensile_strength, "sintering.tensile_strength", "sigma_neck [Pa]");
+  ck.positive(s.shear_strength, "sintering.shear_strength", "tau_neck [Pa]");
+  if (s.mechanism == SinteringMechanism::volume_diffusion || s.diffusivity != 0)
+    ck.positive(s.diffusivity, "sintering.diffusivity", "the diffusivity D [m^2/s]");
+  ck.require(s.micro_contacts >= 1, "sintering.micro_contacts",
+             fmt::format("found {}; allowed: an integer >= 1", s.micro_contacts));
+  ck.positive(s.curvature_radius, "sintering.curvature_radius", "the curvature radius a [m]");
+  ck.positive(s.grain_radius, "sintering.grain_radius", "the grain radius r_g [m]");
+  ck.require(
+      s.wall_youngs_modulus > 0, "sintering.wall_youngs_modulus",
+      fmt::format("found {}; allowed: > 0 [Pa] (inf: rigid wall)", num(s.wall_youngs_modulus)));
+  ck.require(s.wall_poisson_ratio >= 0 && s.wall_poisson_ratio < 0.5,
+             "sintering.wall_poisson_ratio",
+             fmt::format("found {}; allowed: 0 <= nu < 0.5", num(s.wall_poisson_ratio)));
+}
+
+void check_cohesion(const Case& c, const Checker& ck) {
+  const auto& h = c.cohesion;
+  if (h.model == CohesionModel::none) return;
+  ck.require(c.contact.model == ContactModel::linear_spring_dashpot, "cohesion.model",
+             "van der Waals cohesion is available with contact.model = \"linear\" only");
+  if (h.bond_number >= 0 || h.hamaker_constant < 0) {
+    ck.require(std::isfinite(h.bond_number) && h.bond_number >= 0, "cohesion.bond_number",
+               fmt::format("found {}; allowed: Bo_g >= 0", num(h.bond_number)));
+    ck.positive(h.reference_diameter, "cohesion.reference_diameter",
+                "the Bond-number reference diameter [m]");
+    ck.require(c.simulation.gravity.norm() > 0, "cohesion.bond_number",
+               "the granular Bond number needs gravity != 0 (give hamaker_constant instead)");
+  } else {
+    ck.require(std::isfinite(h.hamaker_constant), "cohesion.hamaker_constant",
+               fmt::format("found {}; allowed: H >= 0 [J]", num(h.hamaker_constant)));
+  }
+  ck.positive(h.min_separation, "cohesion.h_min", "the minimum separation h_min [m]");
+  ck.require(std::isfinite(h.max_separation) && h.max_separation > h.min_separation,
+             "cohesion.h_max",
+             fmt::format("found {}; allowed: finite and > cohesion.h_min ({}) [m]",
+                         num(h.max_separation), num(h.min_separation)));
+}
+
 /// Inside the domain in the used directions (touching the boundary is allowed).
 void check_explicit_particles(const Case& c, const Checker& ck) {
   const int dim = c.simulation.dimension;
@@ -492,6 +545,8 @@ void validate_case_fields(const Case& c, const SourceMap* sources) {
   check_walls(c, ck);
   check_material(c, ck);
   check_contact(c, ck);
+  check_sintering(c, ck);
+  check_cohesion(c, ck);
   if (c.particles.random && c.particles.random->count == 0)
     ck.fail("particles.random.count",
             "found 0; allowed: >= 1 (remove [particles.random] to insert none)");

@@ -2,11 +2,82 @@
 #include "solver/sim/build_system.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "solver/io/case_file.hpp"
 #include "solver/sim/random_insertion.hpp"
 
 namespace fbvv::sim {
+namespace {
+
+contact::SolidBridgeParams make_bridge_params(const io::Case& c) {
+  const auto& s = c.sintering;
+  contact::SolidBridgeParams b;
+  // Sintering off (cohesion only): the bridge never forms.
+  b.sintering_start_time = s.enabled ? s.start_time : INFINITY;
+  b.temperature = s.temperature;
+  b.surface_tension = s.surface_tension;
+  b.lattice_constant = s.lattice_constant;
+  b.tensile_strength = s.tensile_strength;
+  b.shear_strength = s.shear_strength;
+  b.mechanism = s.mechanism == io::SinteringMechanism::surface_diffusion
+                    ? contact::NeckGrowthMechanism::surface_diffusion
+                    : contact::NeckGrowthMechanism::volume_diffusion;
+  if (s.diffusivity > 0) {
+    b.diffusivity_model = contact::DiffusivityModel::given;
+    b.diffusivity = s.diffusivity;
+  }
+  switch (s.roughness) {
+    case io::SinteringRoughness::smooth:
+      b.roughness = {1, s.curvature_radius};
+      break;
+    case io::SinteringRoughness::three_micro_contacts:
+      b.roughness = {3, s.grain_radius};
+      break;
+    case io::SinteringRoughness::nine_micro_contacts:
+      b.roughness = {9, s.grain_radius};
+      break;
+    case io::SinteringRoughness::custom:
+      b.roughness = {s.micro_contacts, s.curvature_radius};
+      break;
+  }
+  b.clock.coefficient = s.clock == io::NeckClockMode::paper ? contact::HertzTimeCoefficient::paper
+                                                            : contact::HertzTimeCoefficient::exact;
+  b.clock.catch_up = s.clock_catch_up;
+  // The neck clock's Hertz time needs E; a cohesion-only run never uses it.
+  if (c.material.youngs_modulus > 0) b.youngs_modulus = c.material.youngs_modulus;
+  b.poisson_ratio = c.material.poisson_ratio;
+  b.wall_youngs_modulus = s.wall_youngs_modulus;
+  b.wall_poisson_ratio = s.wall_poisson_ratio;
+  return b;
+}
+
+std::optional<contact::VanDerWaalsParams> make_vdw_params(const io::Case& c) {
+  const auto& h = c.cohesion;
+  if (h.model == io::CohesionModel::none) return std::nullopt;
+  contact::VanDerWaalsParams v;
+  v.min_separation = h.min_separation;
+  v.cutoff_separation = h.max_separation;
+  v.wall_cohesion = h.walls_cohesive;
+  v.hamaker_constant = h.hamaker_constant >= 0
+                           ? h.hamaker_constant
+                           : contact::hamaker_from_granular_bond_number(
+                                 h.bond_number, h.reference_diameter, c.material.density,
+                                 c.simulation.gravity.norm(), h.min_separation);
+  return v;
+}
+
+dem::ContactLaws make_sintering_laws(const io::Case& c,
+                                     const contact::LinearSpringDashpotParams& particle,
+                                     const contact::LinearSpringDashpotParams& wall) {
+  const contact::SolidBridgeParams b = make_bridge_params(c);
+  const auto vdw = make_vdw_params(c);
+  return dem::SinteringLaws{
+      contact::SinteringLinear(b, particle, contact::BridgePartner::particle, vdw),
+      contact::SinteringLinear(b, wall, contact::BridgePartner::wall, vdw)};
+}
+
+}  // namespace
 
 dem::ContactLaws make_contact_laws(const io::Case& c) {
   const auto& cs = c.contact;
@@ -22,13 +93,15 @@ dem::ContactLaws make_contact_laws(const io::Case& c) {
     p.damping_uses_particle_mass = cs.damping_mass == io::DampingMass::particle;
     contact::LinearSpringDashpotParams pw = p;
     pw.friction = wall_mu;
+    if (c.sintering.enabled || c.cohesion.model != io::CohesionModel::none)
+      return make_sintering_laws(c, p, pw);
     return dem::LawPair<contact::LinearSpringDashpot>{contact::LinearSpringDashpot(p),
                                                       contact::LinearSpringDashpot(pw)};
   }
   const auto& m = c.material;
   contact::HertzMindlinParams p;
-  p.effective_youngs_modulus = contact::effective_youngs_modulus(
-      m.youngs_modulus, m.poisson_ratio, m.youngs_modulus, m.poisson_ratio);
+  p.effective_youngs_modulus = contact::effective_youngs_modulus(m.youngs_modulus, m.poisson_ratio,
+                                                                 m.youngs_modulus, m.poisson_ratio);
   p.effective_shear_modulus = contact::effective_shear_modulus(m.youngs_modulus, m.poisson_ratio,
                                                                m.youngs_modulus, m.poisson_ratio);
   p.restitution = cs.restitution;
@@ -63,7 +136,8 @@ dem::DemSystem build_dem_system(const io::Case& c) {
                             c.simulation.seed, s.box, store);
 
   std::vector<dem::Wall> walls;
-  for (const auto& w : c.walls) walls.push_back({w.name, w.point, w.normal.normalized(), w.velocity});
+  for (const auto& w : c.walls)
+    walls.push_back({w.name, w.point, w.normal.normalized(), w.velocity});
   return dem::DemSystem(std::move(store), std::move(walls), make_contact_laws(c), s);
 }
 
