@@ -15,6 +15,7 @@
 #include "bench/bench_cases.hpp"
 #include "results/results.hpp"
 #include "solver/contact/damping.hpp"
+#include "solver/core/constants.hpp"
 #include "solver/core/error.hpp"
 
 namespace fbvv::app {
@@ -49,9 +50,15 @@ void export_liggghts(const bench::BenchCase& c, const std::filesystem::path& dir
                        cfg.domain.min.x(), cfg.domain.max.x(), cfg.domain.min.y(),
                        cfg.domain.max.y(), zlo, zhi);
     out << "Atoms\n\n";
-    for (std::size_t i = 0; i < p.size(); ++i)
-      out << fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2 * p.radius[i],
-                         cfg.material.density, p.position[i].x(), p.position[i].y(), p.position[i].z());
+    // In 2D LIGGGHTS (as LAMMPS) takes density as mass per area (m = rho pi r^2) while
+    // keeping the sphere's moment of inertia: give it the areal density that yields the
+    // sphere's mass.
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double r = p.radius[i];
+      const double density = two_d ? p.mass[i] / (constants::pi * r * r) : cfg.material.density;
+      out << fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2 * r, density,
+                         p.position[i].x(), p.position[i].y(), p.position[i].z());
+    }
     out << "\nVelocities\n\n";
     for (std::size_t i = 0; i < p.size(); ++i)
       out << fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1,
@@ -132,9 +139,9 @@ int run_bench(const BenchOptions& o) {
   }
 
   results::Series scaling{"scaling", {"particles [1]", "threads [1]", "ns_per_particle_step [ns]"}, {}};
-  fmt::print("{:<18} {:>7} {:>3} {:>9} {:>14} {:>9} {:>9} {:>11} {:>9} {:>11} {:>9}\n", "case", "N",
+  fmt::print("{:<18} {:>7} {:>3} {:>9} {:>14} {:>9} {:>9} {:>11} {:>9} {:>11} {:>9} {:>9}\n", "case", "N",
              "thr", "steps", "p-steps/s", "ns/p-step", "rebuilds", "contacts/p", "B/p", "KE [J]",
-             "bed [mm]");
+             "bed [mm]", "top [mm]");
   for (const auto* c : chosen) {
     results::CaseResult r;
     r.suite = "bench";
@@ -166,11 +173,14 @@ int run_bench(const BenchOptions& o) {
       double height = 0;
       const std::size_t top_n = std::max<std::size_t>(1, n / 100);
       for (std::size_t k = n - top_n; k < n; ++k) height += tops[k] / top_n;
+      double highest_centre = -INFINITY;
+      for (std::size_t i = 0; i < n; ++i)
+        highest_centre = std::max(highest_centre, sys.particles().position[i][up]);
       const auto e = sys.energy();
       const double kinetic = e.translational + e.rotational;
-      fmt::print("{:<18} {:>7} {:>3} {:>9} {:>14.4g} {:>9.1f} {:>9} {:>11.2f} {:>9.0f} {:>11.4g} {:>9.4f}\n",
+      fmt::print("{:<18} {:>7} {:>3} {:>9} {:>14.4g} {:>9.1f} {:>9} {:>11.2f} {:>9.0f} {:>11.4g} {:>9.4f} {:>9.4f}\n",
                  c->name, n, threads, steps, rate, 1e9 / rate, rebuilds, contacts, bytes, kinetic,
-                 1e3 * height);
+                 1e3 * height, 1e3 * highest_centre);
       std::fflush(stdout);
       const std::string t = fmt::format("_t{}", threads);
       r.metrics.push_back(info("particle_steps_per_s" + t, rate, "1/s", "particle-steps per second"));
@@ -181,6 +191,8 @@ int run_bench(const BenchOptions& o) {
       r.metrics.push_back(info("particles", static_cast<double>(n), "1", "particles"));
       r.metrics.push_back(info("kinetic_energy_end" + t, kinetic, "J", "kinetic energy after the timed steps"));
       r.metrics.push_back(info("bed_height_end" + t, height, "m", "mean top of the highest 1 % of particles"));
+      r.metrics.push_back(info("highest_centre_end" + t, highest_centre, "m",
+                               "highest particle centre (what the LIGGGHTS decks print as ytop/ztop)"));
       r.wall_time_s += wall;
       if (c->name.rfind("settled-3d", 0) == 0)
         scaling.rows.push_back({static_cast<double>(n), static_cast<double>(threads), 1e9 / rate});

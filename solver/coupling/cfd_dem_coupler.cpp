@@ -1,0 +1,130 @@
+// Two-way CFD-DEM coupler (cfd_dem_coupler.hpp).
+#include "solver/coupling/cfd_dem_coupler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/core/error.hpp"
+#include "solver/coupling/gidaspow_particle_force.hpp"
+#include "solver/coupling/kuwagi_particle_force.hpp"
+#include "solver/coupling/pressure_gradient_force.hpp"
+
+namespace fbvv::coupling {
+
+DragLaw drag_law_from_string(const std::string& s, const std::string& key) {
+  if (s == "kuwagi") return DragLaw::kuwagi;
+  if (s == "gidaspow") return DragLaw::gidaspow;
+  throw InputError(key + ": unknown drag law '" + s + "' (allowed: kuwagi, gidaspow)");
+}
+
+ParticlePressureForce particle_pressure_force_from_string(const std::string& s,
+                                                          const std::string& key) {
+  if (s == "none") return ParticlePressureForce::none;
+  if (s == "k30_effective_buoyancy") return ParticlePressureForce::k30_effective_buoyancy;
+  if (s == "resolved_gradient") return ParticlePressureForce::resolved_gradient;
+  throw InputError(key + ": unknown particle pressure force '" + s +
+                   "' (allowed: none, k30_effective_buoyancy, resolved_gradient)");
+}
+
+void validate(const CouplerSettings& s) {
+  if (s.dem_substeps < 1) throw InputError("coupling: dem_substeps must be >= 1");
+  validate(s.voidage);
+  if (s.law == DragLaw::kuwagi) {
+    validate(s.kuwagi);
+  } else {
+    validate(s.gidaspow);
+    if (s.pressure_force == ParticlePressureForce::k30_effective_buoyancy)
+      throw InputError(
+          "coupling: pressure_force k30_effective_buoyancy belongs to the Kuwagi law (use "
+          "resolved_gradient or none with gidaspow)");
+  }
+}
+
+CfdDemCoupler::CfdDemCoupler(fluid::GasSolver& gas, const fluid::GeometryMask& mask,
+                             dem::DemSystem& dem, CouplerSettings settings)
+    : gas_(&gas),
+      mask_(&mask),
+      dem_(&dem),
+      settings_(std::move(settings)),
+      dt_gas_(settings_.dem_substeps * dem.settings().time_step),
+      map_(gas.grid(), settings_.kernel) {
+  validate(settings_);
+  if (dem.settings().dimension != settings_.voidage.dimension)
+    throw InputError("coupling: voidage dimension (" + std::to_string(settings_.voidage.dimension) +
+                     ") differs from the DEM dimension (" +
+                     std::to_string(dem.settings().dimension) + ")");
+  fluid_volume_ = gas.state().metrics.fluid_volume;
+  map_particles();
+  gas_->set_initial_voidage(voidage_.voidage);
+  sample_gas(*gas_, *mask_, cells_);
+  auto& p = dem_->particles();
+  std::fill(p.external_force.begin(), p.external_force.end(), Vec3::Zero());
+  dem_->invalidate();
+}
+
+void CfdDemCoupler::map_particles() {
+  map_.update(dem_->particles().position);
+  map_voidage(gas_->grid(), *mask_, map_, dem_->particles().radius, settings_.voidage, voidage_);
+}
+
+void CfdDemCoupler::compute_coefficients() {
+  const auto& p = dem_->particles();
+  const bool k30 = settings_.pressure_force == ParticlePressureForce::k30_effective_buoyancy;
+  if (settings_.law == DragLaw::kuwagi)
+    kuwagi_particle_coefficients(map_, voidage_, fluid_volume_, cells_, p.velocity, p.radius,
+                                 settings_.voidage.depth, settings_.kuwagi, k30, entries_);
+  else
+    gidaspow_particle_coefficients(map_, voidage_, fluid_volume_, cells_, p.velocity, p.radius,
+                                   settings_.gidaspow, entries_);
+  assemble_gas_drag(map_, entries_, fluid_volume_, settings_.voidage.depth, drag_);
+  gas_->set_drag(drag_.beta, drag_.particle_velocity[0], drag_.particle_velocity[1]);
+}
+
+void CfdDemCoupler::apply_particle_forces() {
+  sample_gas(*gas_, *mask_, cells_);
+  auto& p = dem_->particles();
+  balance_ = ExchangeBalance{};
+  const bool resolved = settings_.pressure_force == ParticlePressureForce::resolved_gradient;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 drag = particle_drag_force(map_, i, entries_, cells_);
+    Vec3 pressure = particle_effective_buoyancy(map_, i, entries_, cells_);
+    if (resolved) pressure += pressure_gradient_force(map_, i, sphere_volume(p.radius[i]), cells_);
+    if (settings_.voidage.dimension == 2) pressure.z() = 0;
+    p.external_force[i] = drag + pressure;
+    balance_.particle_drag += drag;
+    balance_.particle_pressure += pressure;
+  }
+  balance_.gas_drag_source =
+      total_gas_drag_source(drag_, fluid_volume_, cells_) * settings_.voidage.depth;
+}
+
+fluid::SimpleReport CfdDemCoupler::step() {
+  map_particles();
+  gas_->set_voidage(voidage_.voidage);
+  compute_coefficients();
+  const fluid::SimpleReport rep = gas_->advance(dt_gas_);
+  apply_particle_forces();
+  dem_->advance(static_cast<std::size_t>(settings_.dem_substeps));
+  return rep;
+}
+
+fluid::SimpleReport CfdDemCoupler::steady_fixed_bed(int max_outer, double tolerance) {
+  map_particles();
+  gas_->set_initial_voidage(voidage_.voidage);
+  fluid::SimpleReport rep;
+  Eigen::VectorXd beta_old;
+  for (int k = 0; k < max_outer; ++k) {
+    compute_coefficients();
+    rep = gas_->solve_steady();
+    sample_gas(*gas_, *mask_, cells_);
+    if (k > 0) {
+      const double scale = std::max(drag_.beta.cwiseAbs().maxCoeff(), 1e-300);
+      if ((drag_.beta - beta_old).cwiseAbs().maxCoeff() <= tolerance * scale) break;
+    }
+    beta_old = drag_.beta;
+  }
+  apply_particle_forces();
+  return rep;
+}
+
+}  // namespace fbvv::coupling

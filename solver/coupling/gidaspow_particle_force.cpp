@@ -1,0 +1,29 @@
+// Gidaspow with phi and xi per particle (gidaspow_particle_force.hpp).
+#include "solver/coupling/gidaspow_particle_force.hpp"
+
+namespace fbvv::coupling {
+
+void gidaspow_particle_coefficients(const ParticleCellMap& map, const VoidageField& voidage,
+                                    const std::vector<double>& fluid_volume, const GasAtCells& gas,
+                                    const std::vector<Vec3>& velocity,
+                                    const std::vector<double>& radius, const GidaspowParams& params,
+                                    DragEntries& out) {
+  const std::size_t n = map.particle_count();
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = 2.0 * radius[i];
+    const double vp = sphere_volume(radius[i]);
+    for (int s = 0; s < max_cells_per_particle; ++s) {
+      const int c = map.cell(i, s);
+      const std::size_t k = i * max_cells_per_particle + s;
+      if (c < 0 || fluid_volume[c] <= 0 || map.weight(i, s) == 0) continue;
+      const double eps = voidage.voidage[c];
+      const Vec3 slip(gas.velocity[0][c] - velocity[i].x(), gas.velocity[1][c] - velocity[i].y(),
+                      0.0);
+      out.drag[k] = gidaspow_particle_coefficient(eps, d, vp, slip.norm(), params);
+      out.reference_velocity[k] = velocity[i];
+    }
+  }
+}
+
+}  // namespace fbvv::coupling

@@ -1,0 +1,52 @@
+// Kuwagi 2000 Eq. 29–33 per particle (kuwagi_particle_force.hpp).
+#include "solver/coupling/kuwagi_particle_force.hpp"
+
+namespace fbvv::coupling {
+
+void kuwagi_particle_coefficients(const ParticleCellMap& map, const VoidageField& voidage,
+                                  const std::vector<double>& fluid_volume, const GasAtCells& gas,
+                                  const std::vector<Vec3>& velocity,
+                                  const std::vector<double>& radius, double depth,
+                                  const KuwagiDragParams& params, bool k30_buoyancy,
+                                  DragEntries& out) {
+  const std::size_t n = map.particle_count();
+  const int nc = static_cast<int>(fluid_volume.size());
+  out.resize(n);
+  // Mean particle velocity per cell (weights sum_i w_ic).
+  std::vector<Vec3> mean(nc, Vec3::Zero());
+  std::vector<double> wsum(nc, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int s = 0; s < max_cells_per_particle; ++s) {
+      const int c = map.cell(i, s);
+      if (c < 0) continue;
+      mean[c] += map.weight(i, s) * velocity[i];
+      wsum[c] += map.weight(i, s);
+    }
+  for (int c = 0; c < nc; ++c)
+    if (wsum[c] > 0) mean[c] /= wsum[c];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = 2.0 * radius[i];
+    const double vp = sphere_volume(radius[i]);
+    for (int s = 0; s < max_cells_per_particle; ++s) {
+      const int c = map.cell(i, s);
+      const std::size_t k = i * max_cells_per_particle + s;
+      if (c < 0 || fluid_volume[c] <= 0 || map.weight(i, s) == 0) continue;
+      const double eps = voidage.voidage[c];
+      const Vec3 u(gas.velocity[0][c], gas.velocity[1][c], 0.0);
+      if (kuwagi_is_dense(eps, params)) {
+        const Vec3 slip = u - Vec3(mean[c].x(), mean[c].y(), 0.0);
+        const double beta = kuwagi_dense_gas_beta(eps, d, slip.norm(), params);
+        const double n_cell = wsum[c] / depth;
+        out.drag[k] = beta * fluid_volume[c] / n_cell;
+        out.buoyancy[k] = k30_buoyancy ? vp * beta / eps : 0.0;
+        out.reference_velocity[k] = mean[c];
+      } else {
+        const Vec3 slip = u - Vec3(velocity[i].x(), velocity[i].y(), 0.0);
+        out.drag[k] = kuwagi_dilute_particle_coefficient(eps, d, slip.norm(), params);
+        out.reference_velocity[k] = velocity[i];
+      }
+    }
+  }
+}
+
+}  // namespace fbvv::coupling
