@@ -36,7 +36,7 @@ struct BenchOptions {
 void export_liggghts(const bench::BenchCase& c, const std::filesystem::path& dir) {
   dem::DemSystem sys = bench::prepare_bench_system(c, 1);
   const auto& p = sys.particles();
-  const auto& cfg = c.config;
+  const io::Case cfg = c.make_config();
   std::filesystem::create_directories(dir);
   const bool two_d = cfg.simulation.dimension == 2;
   {
@@ -165,7 +165,7 @@ int run_bench(const BenchOptions& o) {
       const double bytes = std::max(0.0, rss1 - rss0) / n;
       // Physics of the run, to compare with a peer code: kinetic energy and bed height
       // (mean height of the top 1 % of particle tops along gravity).
-      const int up = c->config.simulation.dimension == 2 ? 1 : 2;
+      const int up = sys.settings().dimension == 2 ? 1 : 2;
       std::vector<double> tops;
       for (std::size_t i = 0; i < n; ++i)
         tops.push_back(sys.particles().position[i][up] + sys.particles().radius[i]);

@@ -102,13 +102,13 @@ std::vector<BenchCase> all_bench_cases() {
   std::vector<BenchCase> out;
   out.push_back({"settled-2d",
                  "7000 Kuwagi shots settled in the 15.3 mm 2D column (linear spring, k = 800 N/m)",
-                 bed_2d(false, 1.01, 0.0, 1), 20000, 20000});
+                 [] { return bed_2d(false, 1.01, 0.0, 1); }, 20000, 20000});
   out.push_back({"agitated-2d",
                  "the same bed loosened and given random 0.5 m/s velocities: frequent neighbour "
                  "rebuilds (fluidized-bed regime)",
-                 bed_2d(false, 1.6, 0.5, 2), 0, 20000});
+                 [] { return bed_2d(false, 1.6, 0.5, 2); }, 0, 20000});
   out.push_back({"hertz-2d", "settled-2d with Hertz-Mindlin (E = 8e10 Pa, nu = 0.28), dt = 5e-7 s",
-                 bed_2d(true, 1.01, 0.0, 1), 40000, 20000});
+                 [] { return bed_2d(true, 1.01, 0.0, 1); }, 40000, 20000});
   for (int tiles : {1, 2, 4})
     out.push_back({"settled-3d-" + std::to_string(7 * tiles * tiles) + "k",
                    std::to_string(kN * tiles * tiles) +
@@ -117,14 +117,21 @@ std::vector<BenchCase> all_bench_cases() {
                        (tiles > 1 ? " (" + std::to_string(tiles) + "x" + std::to_string(tiles) +
                                         " tiling of the settled 7000-shot cell)"
                                   : std::string()),
-                   bed_3d(tiles), 30000, tiles == 4 ? 2000 : 5000, tiles});
-  for (auto& b : out) io::validate_case(b.config);
+                   [tiles] { return bed_3d(tiles); }, 30000, tiles == 4 ? 2000 : 5000, tiles});
+  for (auto& b : out) {
+    auto make = b.make_config;
+    b.make_config = [make] {
+      io::Case c = make();
+      io::validate_case(c);
+      return c;
+    };
+  }
   return out;
 }
 
 dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
   if (c.tiles <= 1) {
-    io::Case cfg = c.config;
+    io::Case cfg = c.make_config();
     cfg.simulation.threads = threads;
     dem::DemSystem sys = sim::build_dem_system(cfg);
     sys.advance(c.settle_steps);
@@ -136,7 +143,7 @@ dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
   cell.simulation.threads = threads;
   dem::DemSystem one = sim::build_dem_system(cell);
   one.advance(c.settle_steps);
-  io::Case cfg = c.config;
+  io::Case cfg = c.make_config();
   cfg.simulation.threads = threads;
   cfg.particles.list.clear();
   const double l = kSide * kPitch3d;

@@ -3,6 +3,7 @@
 // the configurations the DEM core is measured on. Each case builds a ready, settled
 // system; the timed part is `steps` steps of it.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,8 @@ namespace fbvv::bench {
 struct BenchCase {
   std::string name;         ///< e.g. "settled-2d", "settled-3d-28k"
   std::string description;
-  io::Case config;          ///< the physical case (also what peer-code decks reproduce)
+  /// Builds the physical case (also what the peer-code decks reproduce); validated.
+  std::function<io::Case()> make_config;
   std::size_t settle_steps = 0;  ///< untimed steps that settle the bed before timing
   std::size_t steps = 20000;     ///< timed steps
   int tiles = 1;                 ///< 3D: the settled 7000-shot cell tiled tiles x tiles

@@ -41,14 +41,19 @@ DemSystem::DemSystem(ParticleStore particles, std::vector<Wall> walls, ContactLa
 
 void DemSystem::invalidate() {
   neighbors_.clear();
+  max_displacement2_ = INFINITY;
   walls_.resize_history(particles_.size());
   compute_forces(0.0);
 }
 
 void DemSystem::ensure_neighbors() {
-  if (neighbors_.needs_rebuild(particles_, settings_.box)) {
+  // Verlet skin criterion on the displacements the drift accumulates since the last
+  // build (no separate pass over the positions).
+  if (max_displacement2_ > 0.25 * settings_.skin * settings_.skin) {
     neighbors_.build(particles_, settings_.box, list_settings_);
     pair_force_.assign(neighbors_.pair_count(), PairForce{});
+    displacement_.assign(particles_.size(), Vec3::Zero());
+    max_displacement2_ = 0;
   }
 }
 
@@ -125,8 +130,10 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
       out.normal_force = f.contact.normal_force;
     } else {
       if (dist2 >= rsum * rsum) {
-        if (state.in_contact) state.reset();
-        out = PairForce{};
+        if (state.in_contact) {  // the contact just ended
+          state.reset();
+          out = PairForce{};
+        }
         continue;
       }
       const double dist = std::sqrt(dist2);
@@ -187,8 +194,10 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
         t += (p.radius[i] - arm_shift * g.overlap) * out.n_cross_ft;
       } else {
         if (distance >= p.radius[i]) {
-          if (state.in_contact) state.reset();
-          out = PairForce{};
+          if (state.in_contact) {  // the contact just ended
+            state.reset();
+            out = PairForce{};
+          }
           continue;
         }
         contact::ContactGeometry g = wall_geometry(i, wall, distance);
@@ -225,19 +234,26 @@ void DemSystem::step() {
   const double h = 0.5 * dt;
   const std::ptrdiff_t parallel_min = settings_.parallel_threshold;
 
-  // Kick (half) and drift; predicted velocities for the dashpots at t_{n+1}.
-#pragma omp parallel for schedule(static) if (n > parallel_min)
+  // Kick (half) and drift; predicted velocities for the dashpots at t_{n+1}; the
+  // largest displacement since the last neighbour build (a max: order-independent).
+  const bool periodic = settings_.box.any_periodic();
+  double max_d2 = max_displacement2_;
+#pragma omp parallel for schedule(static) if (n > parallel_min) reduction(max : max_d2)
   for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
     const std::size_t i = ii;
     const Vec3 dv = h * p.inverse_mass[i] * p.force[i];
     const Vec3 dw = h * p.inverse_inertia[i] * p.torque[i];
     p.velocity[i] += dv;
     p.angular_velocity[i] += dw;
-    p.position[i] += dt * p.velocity[i];
-    settings_.box.wrap(p.position[i]);
+    const Vec3 dx = dt * p.velocity[i];
+    p.position[i] += dx;
+    if (periodic) settings_.box.wrap(p.position[i]);
+    displacement_[i] += dx;
+    max_d2 = std::max(max_d2, displacement_[i].squaredNorm());
     p.velocity_predicted[i] = p.velocity[i] + dv;
     p.angular_velocity_predicted[i] = p.angular_velocity[i] + dw;
   }
+  max_displacement2_ = max_d2;
   time_ += dt;
   ++steps_;
   compute_forces(dt);

@@ -11,6 +11,7 @@
 // 2D (dimension 2) is one particle layer in the x–y plane: z forces, and x/y
 // torques, are zeroed, so the same code runs both.
 #pragma once
+#include <cmath>
 #include <vector>
 
 #include "solver/contact/contact_geometry.hpp"
@@ -107,6 +108,8 @@ class DemSystem {
   NeighborListSettings list_settings_;
   std::vector<PairForce> pair_force_;
   std::vector<PairForce> wall_force_;
+  std::vector<Vec3> displacement_;       ///< drift since the last neighbour build [m]
+  double max_displacement2_ = INFINITY;  ///< max |displacement|^2; inf forces a build
   double time_ = 0;
   std::size_t steps_ = 0;
 };

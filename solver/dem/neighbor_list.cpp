@@ -89,27 +89,32 @@ void NeighborList::build(const ParticleStore& p, const PeriodicBox& box,
   new_partner_.clear();
   std::vector<std::uint32_t> row;
   std::vector<int> neighbour_cells;
+  int last_cell = -1;  // consecutive particles often share a cell: reuse its stencil
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& xi = p.position[i];
     const int cx = cell_coord(xi, 0), cy = cell_coord(xi, 1), cz = cell_coord(xi, 2);
-    neighbour_cells.clear();
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          int c[3] = {cx + dx, cy + dy, cz + dz};
-          bool inside = true;
-          for (int k = 0; k < 3; ++k) {
-            if (c[k] >= 0 && c[k] < nc[k]) continue;
-            if (box.periodic[k] && nc[k] > 1)
-              c[k] = (c[k] + nc[k]) % nc[k];
-            else
-              inside = false;
+    const int own_cell = cell_index(cx, cy, cz);
+    if (own_cell != last_cell) {
+      last_cell = own_cell;
+      neighbour_cells.clear();
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            int c[3] = {cx + dx, cy + dy, cz + dz};
+            bool inside = true;
+            for (int k = 0; k < 3; ++k) {
+              if (c[k] >= 0 && c[k] < nc[k]) continue;
+              if (box.periodic[k] && nc[k] > 1)
+                c[k] = (c[k] + nc[k]) % nc[k];
+              else
+                inside = false;
+            }
+            if (inside) neighbour_cells.push_back(cell_index(c[0], c[1], c[2]));
           }
-          if (inside) neighbour_cells.push_back(cell_index(c[0], c[1], c[2]));
-        }
-    std::sort(neighbour_cells.begin(), neighbour_cells.end());
-    neighbour_cells.erase(std::unique(neighbour_cells.begin(), neighbour_cells.end()),
-                          neighbour_cells.end());
+      std::sort(neighbour_cells.begin(), neighbour_cells.end());
+      neighbour_cells.erase(std::unique(neighbour_cells.begin(), neighbour_cells.end()),
+                            neighbour_cells.end());
+    }
     row.clear();
     for (int c : neighbour_cells)
       for (std::uint32_t t = cell_start_[c]; t < cell_start_[c + 1]; ++t) {
