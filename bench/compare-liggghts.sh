@@ -46,8 +46,8 @@ for c in $cases; do
     # fbvv (its own timing of the stepping loop only)
     line=$("$fbvv" bench --case "$c" --threads "$t" --steps "$s" -o "$work/fbvv-results" | awk -v c="$c" '$1==c')
     f_rate=$(echo "$line" | awk '{print $5}')
-    f_ke=$(echo "$line" | awk '{print $11}')
-    f_top=$(echo "$line" | awk '{print $13}')
+    f_ke=$(echo "$line" | awk '{print $10}')
+    f_top=$(echo "$line" | awk '{print $12}')
     # LIGGGHTS (its "Loop time" covers the stepping loop only)
     if [ "$t" = 1 ]; then launcher=(); else launcher=(mpirun --allow-run-as-root --oversubscribe -np "$t"); fi
     log="$work/$c-t$t.log"
