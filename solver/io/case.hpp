@@ -146,9 +146,16 @@ struct ParticleSettings {
   std::optional<RandomInsertion> random;  ///< added after the explicit list
 };
 
+/// F_rep of the agglomerate analysis' rebound criterion (Kuwagi 2000 K25-K28 or exact K22).
+enum class ReboundMode { paper, exact };
+
 struct OutputSettings {
   bool snapshots = false;     ///< write particle snapshots (VTK) at output_interval
   bool energy_series = true;  ///< kinetic energy, momentum vs time
+  /// Agglomerate analysis at every output interval (always on with sintering or
+  /// cohesion; this forces it on for the other laws).
+  bool agglomerates = false;
+  ReboundMode agglomerate_rebound = ReboundMode::paper;
 };
 
 struct Case {

@@ -380,6 +380,9 @@ OutputSettings read_output(TableReader t) {
   OutputSettings o;
   o.snapshots = t.boolean("snapshots").value_or(o.snapshots);
   o.energy_series = t.boolean("energy_series").value_or(o.energy_series);
+  o.agglomerates = t.boolean("agglomerates").value_or(o.agglomerates);
+  const std::string rebound = t.choice("agglomerate_rebound", {"paper", "exact"}, "paper");
+  o.agglomerate_rebound = rebound == "paper" ? ReboundMode::paper : ReboundMode::exact;
   t.finish();
   return o;
 }

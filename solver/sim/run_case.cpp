@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "solver/io/vtk_writer.hpp"
+#include "solver/sim/agglomerate_snapshot.hpp"
 #include "solver/sim/build_system.hpp"
 #include "solver/sim/progress.hpp"
 
@@ -27,6 +28,107 @@ io::ParticleSnapshot snapshot_of(const dem::DemSystem& sys) {
   return s;
 }
 
+results::Series agglomerate_series() {
+  return {"agglomerates",
+          {"t [s]", "contacts_total [1]", "contacts_sintered [1]", "contacts_physical_only [1]",
+           "true_agglomerates [1]", "superficial_agglomerates [1]",
+           "mean_bonds_per_particle_3_100 [1]", "mean_neck_area [m^2]",
+           "wall_attached_fraction [1]", "necks [1]", "necks_broken_by_rebound [1]",
+           "wall_contacts [1]", "wall_contacts_sintered [1]", "largest_true_agglomerate [1]"},
+          {}};
+}
+
+std::vector<double> agglomerate_row(const AgglomerateSnapshot& a) {
+  const auto& an = a.analysis;
+  return {a.time,
+          static_cast<double>(an.contact_points.total),
+          static_cast<double>(an.contact_points.sintered),
+          static_cast<double>(an.contact_points.physical_only),
+          static_cast<double>(an.true_agglomerates.agglomerate_count),
+          static_cast<double>(an.superficial_agglomerates.agglomerate_count),
+          an.mean_bonds_per_particle,
+          a.mean_neck_area,
+          a.wall_attached_fraction,
+          static_cast<double>(a.necks),
+          static_cast<double>(a.necks_broken),
+          static_cast<double>(a.wall_contact_total),
+          static_cast<double>(a.wall_contact_sintered),
+          static_cast<double>(an.true_agglomerates.largest_size)};
+}
+
+/// Fig. 8: cumulative oversize number and mass (weight) fractions per size.
+results::Series size_distribution_series(std::string name, const analysis::ComponentAnalysis& c) {
+  results::Series s{std::move(name),
+                    {"size [1]", "count [1]", "cumulative_count [1]",
+                     "cumulative_number_fraction [1]", "cumulative_mass_fraction [1]"},
+                    {}};
+  for (const auto& k : c.size_distribution)
+    s.rows.push_back({static_cast<double>(k.size), static_cast<double>(k.count),
+                      static_cast<double>(k.cumulative_count), k.cumulative_number_fraction,
+                      k.cumulative_mass_fraction});
+  return s;
+}
+
+/// Final-state info metrics, the time series and the Fig. 8 distributions with plots.
+template <class Info>
+void add_agglomerate_results(const AgglomerateSnapshot& a, results::Series series, const Info& info,
+                             results::CaseResult& r) {
+  const auto& an = a.analysis;
+  auto count = [](std::size_t v) { return static_cast<double>(v); };
+  r.metrics.push_back(info("contact_points_total", count(an.contact_points.total), "1",
+                           "particle pairs touching or holding a neck at end_time (Table 2)"));
+  r.metrics.push_back(info("contact_points_sintered", count(an.contact_points.sintered), "1",
+                           "pairs whose neck survives the rebound criterion (Table 2)"));
+  r.metrics.push_back(info("contact_points_physical_only", count(an.contact_points.physical_only),
+                           "1", "pairs in contact without a surviving neck (Table 2)"));
+  r.metrics.push_back(info("true_agglomerates", count(an.true_agglomerates.agglomerate_count), "1",
+                           "components of >= 2 particles linked by surviving necks"));
+  r.metrics.push_back(info("superficial_agglomerates",
+                           count(an.superficial_agglomerates.agglomerate_count), "1",
+                           "components of >= 2 particles linked by contacts or necks"));
+  r.metrics.push_back(info("largest_true_agglomerate", count(an.true_agglomerates.largest_size),
+                           "1", "particles in the largest true agglomerate"));
+  r.metrics.push_back(info("mean_bonds_per_particle", an.mean_bonds_per_particle, "1",
+                           "sintered neighbours per particle in true agglomerates of 3-100 "
+                           "particles (Table 3)"));
+  r.metrics.push_back(info("mean_neck_area", a.mean_neck_area, "m^2",
+                           "mean sum A = n_c pi x^2 of the surviving particle necks"));
+  r.metrics.push_back(info("wall_attached_fraction", a.wall_attached_fraction, "1",
+                           "fraction of particles in true components sintered to a wall"));
+  r.metrics.push_back(info("necks_broken_by_rebound", count(a.necks_broken), "1",
+                           "particle necks failing F_rep < F_c (K21-K28)"));
+  r.series.push_back(std::move(series));
+  r.series.push_back(size_distribution_series("true_agglomerate_sizes", an.true_agglomerates));
+  r.series.push_back(
+      size_distribution_series("superficial_agglomerate_sizes", an.superficial_agglomerates));
+  r.plots.push_back(
+      {"agglomerates",
+       "Contact points and agglomerates vs time",
+       "t [s]",
+       "count",
+       false,
+       false,
+       {{"agglomerates", "t [s]", "contacts_total [1]", "contact points", "lines"},
+        {"agglomerates", "t [s]", "contacts_sintered [1]", "sintered", "lines"},
+        {"agglomerates", "t [s]", "true_agglomerates [1]", "true agglomerates", "lines"},
+        {"agglomerates", "t [s]", "superficial_agglomerates [1]", "superficial agglomerates",
+         "lines"}}});
+  std::vector<results::PlotLine> dist;
+  const auto add = [&](const char* series, const analysis::ComponentAnalysis& c, const char* who) {
+    if (c.size_distribution.empty()) return;  // nothing to draw
+    dist.push_back({series, "size [1]", "cumulative_number_fraction [1]",
+                    std::string(who) + ", number", "linespoints"});
+    dist.push_back({series, "size [1]", "cumulative_mass_fraction [1]",
+                    std::string(who) + ", weight", "linespoints"});
+  };
+  add("true_agglomerate_sizes", an.true_agglomerates, "true");
+  add("superficial_agglomerate_sizes", an.superficial_agglomerates, "superficial");
+  if (!dist.empty())
+    r.plots.push_back({"agglomerate_sizes", "Cumulative oversize distribution at end_time (Fig. 8)",
+                       "particles per agglomerate", "fraction of size >= s", true, false,
+                       std::move(dist)});
+}
+
 }  // namespace
 
 results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out_dir,
@@ -41,6 +143,16 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
           ? std::max<std::size_t>(1, std::llround(c.simulation.output_interval / dt))
           : n_steps;
   const bool snapshots = options.write_snapshots || c.output.snapshots;
+  // Agglomerate analysis (Kuwagi 2000 §2.3.4): with necks or cohesion, or on request.
+  const bool agglomerates =
+      c.sintering.enabled || c.cohesion.model != io::CohesionModel::none || c.output.agglomerates;
+  const dem::ContactLaws laws = make_contact_laws(c);  // the laws the system was built with
+  AgglomerateSnapshotOptions aggl_options;
+  aggl_options.method = c.output.agglomerate_rebound == io::ReboundMode::paper
+                            ? analysis::ReboundMethod::paper
+                            : analysis::ReboundMethod::exact;
+  results::Series aggl_series = agglomerate_series();
+  AgglomerateSnapshot last_aggl;
 
   const fs::path snap_stage = out_dir.string() + ".snapshots.tmp";
   if (snapshots) {
@@ -60,9 +172,18 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
     energy.rows.push_back({sys.time(), e.translational, e.rotational, e.elastic, e.gravitational,
                            e.total(), pm[0], pm[1], pm[2],
                            static_cast<double>(sys.contact_count())});
+    io::ParticleSnapshot snap;
+    if (snapshots) snap = snapshot_of(sys);
+    if (agglomerates) {
+      last_aggl = analyse_agglomerate_snapshot(sys, laws, aggl_options);
+      aggl_series.rows.push_back(agglomerate_row(last_aggl));
+      if (snapshots) {
+        snap.label = true_agglomerate_labels(last_aggl);
+        snap.label_name = "true_agglomerate";
+      }
+    }
     if (snapshots)
-      io::write_vtk_snapshot(snapshot_of(sys),
-                             snap_stage / fmt::format("particles_{:06}.vtk", snap_index++));
+      io::write_vtk_snapshot(snap, snap_stage / fmt::format("particles_{:06}.vtk", snap_index++));
   };
 
   ProgressLine progress("fbvv run " + c.name, c.simulation.end_time, "s");
@@ -101,15 +222,22 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
   r.metrics.push_back(info("final_kinetic_energy", e.translational + e.rotational, "J",
                            "kinetic energy at end_time"));
   r.metrics.push_back(info("final_contacts", sys.contact_count(), "1", "contacts at end_time"));
-  r.metrics.push_back(info("neighbor_rebuilds", sys.neighbors().rebuild_count(), "1",
-                           "neighbour-list rebuilds"));
+  r.metrics.push_back(
+      info("neighbor_rebuilds", sys.neighbors().rebuild_count(), "1", "neighbour-list rebuilds"));
   r.metrics.push_back(info("particle_steps_per_second", wall > 0 ? particle_steps / wall : NAN,
                            "1/s", "throughput of this run (wall clock, includes output)"));
   r.series.push_back(std::move(energy));
-  r.plots.push_back({"energy", "Energy vs time", "t [s]", "energy [J]", false, false,
-                     {{"energy", "t [s]", "kinetic_translational [J]", "translational kinetic", "lines"},
-                      {"energy", "t [s]", "elastic [J]", "elastic", "lines"},
-                      {"energy", "t [s]", "total [J]", "total (incl. gravity)", "lines"}}});
+  r.plots.push_back(
+      {"energy",
+       "Energy vs time",
+       "t [s]",
+       "energy [J]",
+       false,
+       false,
+       {{"energy", "t [s]", "kinetic_translational [J]", "translational kinetic", "lines"},
+        {"energy", "t [s]", "elastic [J]", "elastic", "lines"},
+        {"energy", "t [s]", "total [J]", "total (incl. gravity)", "lines"}}});
+  if (agglomerates) add_agglomerate_results(last_aggl, std::move(aggl_series), info, r);
   results::write_case_result(r, out_dir);
   if (snapshots) {
     fs::remove_all(out_dir / "snapshots");
