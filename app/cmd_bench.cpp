@@ -13,6 +13,7 @@
 
 #include "app/commands.hpp"
 #include "bench/bench_cases.hpp"
+#include "results/metric_builders.hpp"
 #include "results/results.hpp"
 #include "solver/contact/damping.hpp"
 #include "solver/core/constants.hpp"
@@ -105,15 +106,6 @@ double peak_resident_bytes() {
   return static_cast<double>(u.ru_maxrss) * 1024.0;
 }
 
-results::Metric info(std::string name, double value, std::string unit, std::string d) {
-  results::Metric m;
-  m.name = std::move(name);
-  m.value = value;
-  m.unit = std::move(unit);
-  m.comparison = results::Comparison::info;
-  m.description = std::move(d);
-  return m;
-}
 
 int run_bench(const BenchOptions& o) {
   const auto cases = bench::all_bench_cases();
@@ -183,15 +175,15 @@ int run_bench(const BenchOptions& o) {
                  1e3 * height, 1e3 * highest_centre);
       std::fflush(stdout);
       const std::string t = fmt::format("_t{}", threads);
-      r.metrics.push_back(info("particle_steps_per_s" + t, rate, "1/s", "particle-steps per second"));
-      r.metrics.push_back(info("ns_per_particle_step" + t, 1e9 / rate, "ns", "cost per particle-step"));
-      r.metrics.push_back(info("neighbor_rebuilds" + t, rebuilds, "1", "rebuilds in the timed steps"));
-      r.metrics.push_back(info("contacts_per_particle" + t, contacts, "1", "touching contacts per particle"));
-      r.metrics.push_back(info("bytes_per_particle" + t, bytes, "B", "resident memory of the system per particle"));
-      r.metrics.push_back(info("particles", static_cast<double>(n), "1", "particles"));
-      r.metrics.push_back(info("kinetic_energy_end" + t, kinetic, "J", "kinetic energy after the timed steps"));
-      r.metrics.push_back(info("bed_height_end" + t, height, "m", "mean top of the highest 1 % of particles"));
-      r.metrics.push_back(info("highest_centre_end" + t, highest_centre, "m",
+      r.metrics.push_back(results::info("particle_steps_per_s" + t, rate, "1/s", "particle-steps per second"));
+      r.metrics.push_back(results::info("ns_per_particle_step" + t, 1e9 / rate, "ns", "cost per particle-step"));
+      r.metrics.push_back(results::info("neighbor_rebuilds" + t, rebuilds, "1", "rebuilds in the timed steps"));
+      r.metrics.push_back(results::info("contacts_per_particle" + t, contacts, "1", "touching contacts per particle"));
+      r.metrics.push_back(results::info("bytes_per_particle" + t, bytes, "B", "resident memory of the system per particle"));
+      r.metrics.push_back(results::info("particles", static_cast<double>(n), "1", "particles"));
+      r.metrics.push_back(results::info("kinetic_energy_end" + t, kinetic, "J", "kinetic energy after the timed steps"));
+      r.metrics.push_back(results::info("bed_height_end" + t, height, "m", "mean top of the highest 1 % of particles"));
+      r.metrics.push_back(results::info("highest_centre_end" + t, highest_centre, "m",
                                "highest particle centre (what the LIGGGHTS decks print as ytop/ztop)"));
       r.wall_time_s += wall;
       if (c->name.rfind("settled-3d", 0) == 0)
@@ -205,7 +197,7 @@ int run_bench(const BenchOptions& o) {
       if (!dup) unique.push_back(m);
     }
     r.metrics = unique;
-    r.metrics.push_back(info("peak_resident_bytes", peak_resident_bytes(), "B", "process peak RSS so far"));
+    r.metrics.push_back(results::info("peak_resident_bytes", peak_resident_bytes(), "B", "process peak RSS so far"));
     r.provenance = results::current_provenance(results::sha256_hex(c->name), o.threads.back());
     results::write_case_result(r, std::filesystem::path(o.output) / c->name);
   }
@@ -221,7 +213,7 @@ int run_bench(const BenchOptions& o) {
         lo = std::min(lo, row[2]);
         hi = std::max(hi, row[2]);
       }
-    s.metrics.push_back(info("cost_spread_1thread", hi / lo - 1, "1",
+    s.metrics.push_back(results::info("cost_spread_1thread", hi / lo - 1, "1",
                              "(max - min)/min of ns per particle-step over N, 1 thread"));
     s.series.push_back(scaling);
     s.plots.push_back({"scaling", "Cost per particle-step vs N (settled-3d)", "particles",

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "results/atomic_dir.hpp"
+#include "results/provenance_json.hpp"
 #include "solver/core/error.hpp"
 
 namespace fbvv::report {
@@ -15,28 +16,6 @@ using results::Json;
 
 namespace {
 
-std::string utc_now_iso8601() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-Json provenance_json(const results::Provenance& p) {
-  Json j = Json::object();
-  j["git_commit"] = p.git_commit;
-  j["compiler"] = p.compiler;
-  j["cxx_flags"] = p.cxx_flags;
-  j["build_type"] = p.build_type;
-  j["fbvv_version"] = p.fbvv_version;
-  j["date_utc"] = p.date_utc;
-  j["host"] = p.host;
-  j["case_sha256"] = p.case_sha256;
-  j["threads"] = p.threads;
-  return j;
-}
 
 }  // namespace
 
@@ -61,9 +40,9 @@ std::vector<results::CaseResult> load_candidate(const fs::path& dir) {
 
 Baseline baseline_from(const std::vector<results::CaseResult>& candidate) {
   Baseline b;
-  b.created_utc = utc_now_iso8601();
+  b.created_utc = results::utc_now_iso8601();
   for (const auto& r : candidate) {
-    b.provenance[r.suite + "/" + r.case_id] = provenance_json(r.provenance);
+    b.provenance[r.suite + "/" + r.case_id] = results::provenance_to_json(r.provenance);
     for (const auto& m : r.metrics) b.metrics[metric_key(r, m)] = {m.value, m.unit};
   }
   return b;

@@ -8,6 +8,7 @@
 
 #include "results/atomic_dir.hpp"
 #include "results/json_number.hpp"
+#include "results/provenance_json.hpp"
 #include "results/results.hpp"
 #include "results/series_csv.hpp"
 #include "results/validate.hpp"
@@ -15,8 +16,6 @@
 
 namespace fbvv::results {
 namespace fs = std::filesystem;
-
-namespace {
 
 Json provenance_to_json(const Provenance& p) {
   Json j = Json::object();
@@ -31,6 +30,9 @@ Json provenance_to_json(const Provenance& p) {
   j["threads"] = p.threads;
   return j;
 }
+
+namespace {
+
 
 Json to_json(const CaseResult& r) {
   Json j = Json::object();

@@ -5,11 +5,10 @@
 #include <ctime>
 
 #include "fbvv/build_info.hpp"
+#include "results/provenance_json.hpp"
 #include "results/results.hpp"
 
 namespace fbvv::results {
-
-namespace {
 
 std::string utc_now_iso8601() {
   const std::time_t now = std::time(nullptr);
@@ -19,6 +18,9 @@ std::string utc_now_iso8601() {
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
 }
+
+namespace {
+
 
 std::string host_name() {
   char buf[256] = {};

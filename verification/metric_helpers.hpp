@@ -1,62 +1,13 @@
-// Small helpers for building metrics in verification cases.
+// Metric builders for verification cases (the same ones the rest of the project uses).
 #pragma once
-#include <cmath>
-#include <string>
-
-#include "results/results.hpp"
+#include "results/metric_builders.hpp"
 
 namespace fbvv::verification {
 
-/// A metric judged two-sided against a reference with a relative tolerance.
-inline results::Metric within_rel(std::string name, double value, double reference, double tol_rel,
-                                  std::string unit, std::string description) {
-  results::Metric m;
-  m.name = std::move(name);
-  m.value = value;
-  m.reference = reference;
-  m.tol_rel = tol_rel;
-  m.unit = std::move(unit);
-  m.description = std::move(description);
-  return m;
-}
-
-/// A metric judged two-sided against a reference with an absolute tolerance.
-inline results::Metric within_abs(std::string name, double value, double reference, double tol_abs,
-                                  std::string unit, std::string description) {
-  results::Metric m = within_rel(std::move(name), value, reference, 0.0, std::move(unit),
-                                 std::move(description));
-  m.tol_abs = tol_abs;
-  return m;
-}
-
-/// An error metric that must not exceed `bound` (reference 0, comparison upper).
-inline results::Metric at_most(std::string name, double value, double bound, std::string unit,
-                               std::string description) {
-  results::Metric m;
-  m.name = std::move(name);
-  m.value = value;
-  m.reference = 0.0;
-  m.tol_abs = bound;
-  m.comparison = results::Comparison::upper;
-  m.unit = std::move(unit);
-  m.description = std::move(description);
-  return m;
-}
-
-/// A number reported for information, never judged.
-inline results::Metric info(std::string name, double value, std::string unit,
-                            std::string description) {
-  results::Metric m;
-  m.name = std::move(name);
-  m.value = value;
-  m.comparison = results::Comparison::info;
-  m.unit = std::move(unit);
-  m.description = std::move(description);
-  return m;
-}
-
-inline double rel_error(double value, double reference) {
-  return std::abs(value - reference) / std::abs(reference);
-}
+using results::at_most;
+using results::info;
+using results::rel_error;
+using results::within_abs;
+using results::within_rel;
 
 }  // namespace fbvv::verification
