@@ -47,9 +47,9 @@ void export_liggghts(const bench::BenchCase& c, const std::filesystem::path& dir
         << p.size() << " atoms\n2 atom types\n\n";
     const double zlo = two_d ? -p.radius[0] * 2 : cfg.domain.min.z();
     const double zhi = two_d ? p.radius[0] * 2 : cfg.domain.max.z();
-    out << fmt::format("{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\n",
-                       cfg.domain.min.x(), cfg.domain.max.x(), cfg.domain.min.y(),
-                       cfg.domain.max.y(), zlo, zhi);
+    out << fmt::format(
+        "{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\n",
+        cfg.domain.min.x(), cfg.domain.max.x(), cfg.domain.min.y(), cfg.domain.max.y(), zlo, zhi);
     out << "Atoms\n\n";
     // In 2D LIGGGHTS (as LAMMPS) takes density as mass per area (m = rho pi r^2) while
     // keeping the sphere's moment of inertia: give it the areal density that yields the
@@ -80,9 +80,11 @@ void export_liggghts(const bench::BenchCase& c, const std::filesystem::path& dir
     // gamma [1/s] = eta / m_eff = 2 zeta sqrt(k / m_eff) (m_eff = m* for pairs, m for walls).
     const double z = contact::damping_ratio_from_restitution(cs.restitution);
     const double kt = cs.tangential_stiffness;
-    v << fmt::format("variable kn equal {:.17g}\nvariable kt equal {:.17g}\n", cs.normal_stiffness, kt);
+    v << fmt::format("variable kn equal {:.17g}\nvariable kt equal {:.17g}\n", cs.normal_stiffness,
+                     kt);
     v << fmt::format("variable gn_pp equal {:.17g}\nvariable gn_pw equal {:.17g}\n",
-                     2 * z * std::sqrt(cs.normal_stiffness / m_pair), 2 * z * std::sqrt(cs.normal_stiffness / m));
+                     2 * z * std::sqrt(cs.normal_stiffness / m_pair),
+                     2 * z * std::sqrt(cs.normal_stiffness / m));
     v << fmt::format("variable gt_pp equal {:.17g}\nvariable gt_pw equal {:.17g}\n",
                      2 * z * std::sqrt(kt / m_pair), 2 * z * std::sqrt(kt / m));
   } else {
@@ -105,7 +107,6 @@ double peak_resident_bytes() {
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_maxrss) * 1024.0;
 }
-
 
 int run_bench(const BenchOptions& o) {
   const auto cases = bench::all_bench_cases();
@@ -130,10 +131,11 @@ int run_bench(const BenchOptions& o) {
     return exit_ok;
   }
 
-  results::Series scaling{"scaling", {"particles [1]", "threads [1]", "ns_per_particle_step [ns]"}, {}};
-  fmt::print("{:<18} {:>7} {:>3} {:>9} {:>14} {:>9} {:>9} {:>11} {:>9} {:>11} {:>9} {:>9}\n", "case", "N",
-             "thr", "steps", "p-steps/s", "ns/p-step", "rebuilds", "contacts/p", "B/p", "KE [J]",
-             "bed [mm]", "top [mm]");
+  results::Series scaling{
+      "scaling", {"particles [1]", "threads [1]", "ns_per_particle_step [ns]"}, {}};
+  fmt::print("{:<18} {:>7} {:>3} {:>9} {:>14} {:>9} {:>9} {:>11} {:>9} {:>11} {:>9} {:>9}\n",
+             "case", "N", "thr", "steps", "p-steps/s", "ns/p-step", "rebuilds", "contacts/p", "B/p",
+             "KE [J]", "bed [mm]", "top [mm]");
   for (const auto* c : chosen) {
     results::CaseResult r;
     r.suite = "bench";
@@ -170,21 +172,31 @@ int run_bench(const BenchOptions& o) {
         highest_centre = std::max(highest_centre, sys.particles().position[i][up]);
       const auto e = sys.energy();
       const double kinetic = e.translational + e.rotational;
-      fmt::print("{:<18} {:>7} {:>3} {:>9} {:>14.4g} {:>9.1f} {:>9} {:>11.2f} {:>9.0f} {:>11.4g} {:>9.4f} {:>9.4f}\n",
-                 c->name, n, threads, steps, rate, 1e9 / rate, rebuilds, contacts, bytes, kinetic,
-                 1e3 * height, 1e3 * highest_centre);
+      fmt::print(
+          "{:<18} {:>7} {:>3} {:>9} {:>14.4g} {:>9.1f} {:>9} {:>11.2f} {:>9.0f} {:>11.4g} {:>9.4f} "
+          "{:>9.4f}\n",
+          c->name, n, threads, steps, rate, 1e9 / rate, rebuilds, contacts, bytes, kinetic,
+          1e3 * height, 1e3 * highest_centre);
       std::fflush(stdout);
       const std::string t = fmt::format("_t{}", threads);
-      r.metrics.push_back(results::info("particle_steps_per_s" + t, rate, "1/s", "particle-steps per second"));
-      r.metrics.push_back(results::info("ns_per_particle_step" + t, 1e9 / rate, "ns", "cost per particle-step"));
-      r.metrics.push_back(results::info("neighbor_rebuilds" + t, rebuilds, "1", "rebuilds in the timed steps"));
-      r.metrics.push_back(results::info("contacts_per_particle" + t, contacts, "1", "touching contacts per particle"));
-      r.metrics.push_back(results::info("bytes_per_particle" + t, bytes, "B", "resident memory of the system per particle"));
+      r.metrics.push_back(
+          results::info("particle_steps_per_s" + t, rate, "1/s", "particle-steps per second"));
+      r.metrics.push_back(
+          results::info("ns_per_particle_step" + t, 1e9 / rate, "ns", "cost per particle-step"));
+      r.metrics.push_back(
+          results::info("neighbor_rebuilds" + t, rebuilds, "1", "rebuilds in the timed steps"));
+      r.metrics.push_back(results::info("contacts_per_particle" + t, contacts, "1",
+                                        "touching contacts per particle"));
+      r.metrics.push_back(results::info("bytes_per_particle" + t, bytes, "B",
+                                        "resident memory of the system per particle"));
       r.metrics.push_back(results::info("particles", static_cast<double>(n), "1", "particles"));
-      r.metrics.push_back(results::info("kinetic_energy_end" + t, kinetic, "J", "kinetic energy after the timed steps"));
-      r.metrics.push_back(results::info("bed_height_end" + t, height, "m", "mean top of the highest 1 % of particles"));
-      r.metrics.push_back(results::info("highest_centre_end" + t, highest_centre, "m",
-                               "highest particle centre (what the LIGGGHTS decks print as ytop/ztop)"));
+      r.metrics.push_back(results::info("kinetic_energy_end" + t, kinetic, "J",
+                                        "kinetic energy after the timed steps"));
+      r.metrics.push_back(results::info("bed_height_end" + t, height, "m",
+                                        "mean top of the highest 1 % of particles"));
+      r.metrics.push_back(
+          results::info("highest_centre_end" + t, highest_centre, "m",
+                        "highest particle centre (what the LIGGGHTS decks print as ytop/ztop)"));
       r.wall_time_s += wall;
       if (c->name.rfind("settled-3d", 0) == 0)
         scaling.rows.push_back({static_cast<double>(n), static_cast<double>(threads), 1e9 / rate});
@@ -197,7 +209,8 @@ int run_bench(const BenchOptions& o) {
       if (!dup) unique.push_back(m);
     }
     r.metrics = unique;
-    r.metrics.push_back(results::info("peak_resident_bytes", peak_resident_bytes(), "B", "process peak RSS so far"));
+    r.metrics.push_back(results::info("peak_resident_bytes", peak_resident_bytes(), "B",
+                                      "process peak RSS so far"));
     r.provenance = results::current_provenance(results::sha256_hex(c->name), o.threads.back());
     results::write_case_result(r, std::filesystem::path(o.output) / c->name);
   }
@@ -214,11 +227,16 @@ int run_bench(const BenchOptions& o) {
         hi = std::max(hi, row[2]);
       }
     s.metrics.push_back(results::info("cost_spread_1thread", hi / lo - 1, "1",
-                             "(max - min)/min of ns per particle-step over N, 1 thread"));
+                                      "(max - min)/min of ns per particle-step over N, 1 thread"));
     s.series.push_back(scaling);
-    s.plots.push_back({"scaling", "Cost per particle-step vs N (settled-3d)", "particles",
-                       "ns per particle-step", true, false,
-                       {{"scaling", "particles [1]", "ns_per_particle_step [ns]", "all runs", "points"}}});
+    s.plots.push_back(
+        {"scaling",
+         "Cost per particle-step vs N (settled-3d)",
+         "particles",
+         "ns per particle-step",
+         true,
+         false,
+         {{"scaling", "particles [1]", "ns_per_particle_step [ns]", "all runs", "points"}}});
     s.provenance = results::current_provenance(results::sha256_hex("scaling-3d"), o.threads.back());
     results::write_case_result(s, std::filesystem::path(o.output) / "scaling-3d");
   }
@@ -237,7 +255,9 @@ CommandBody register_bench(CLI::App& app) {
       "Writes info metrics under -o for the report.");
   sub->add_option("--case", opts->only, "case names or shell patterns; repeatable; default all")
       ->delimiter(',');
-  sub->add_option("--threads", opts->threads, "thread counts to run")->delimiter(',')->capture_default_str();
+  sub->add_option("--threads", opts->threads, "thread counts to run")
+      ->delimiter(',')
+      ->capture_default_str();
   sub->add_option("--steps", opts->steps, "timed steps (default: the case's own)");
   sub->add_option("-o,--output", opts->output, "results folder")->capture_default_str();
   sub->add_flag("--list", opts->list, "list the cases and exit");

@@ -1,9 +1,9 @@
 // `fbvv verify`: runs the registered verification cases and writes their results.
 #include <fmt/core.h>
 
+#include <fnmatch.h>
 #include <chrono>
 #include <cmath>
-#include <fnmatch.h>
 
 #include "app/commands.hpp"
 #include "fbvv/build_info.hpp"
@@ -27,15 +27,17 @@ bool selected(const std::string& id, const std::vector<std::string>& patterns) {
   return false;
 }
 
-std::string format_value(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : fmt::format("{}", v); }
+std::string format_value(double v) {
+  return std::isfinite(v) ? fmt::format("{:.6g}", v) : fmt::format("{}", v);
+}
 
 void print_case(const results::CaseResult& r) {
-  fmt::print("== {} — {}: {} ({:.2f} s)\n", r.case_id, r.title,
-             results::to_string(r.verdict()), r.wall_time_s);
+  fmt::print("== {} — {}: {} ({:.2f} s)\n", r.case_id, r.title, results::to_string(r.verdict()),
+             r.wall_time_s);
   for (const auto& m : r.metrics) {
     const std::string ref = m.reference ? format_value(*m.reference) : "-";
-    fmt::print("   {:<5} {:<42} {:>13} {:<6} ref {:>13} tol {}\n",
-               results::to_string(m.verdict()), m.name, format_value(m.value), m.unit, ref,
+    fmt::print("   {:<5} {:<42} {:>13} {:<6} ref {:>13} tol {}\n", results::to_string(m.verdict()),
+               m.name, format_value(m.value), m.unit, ref,
                m.comparison == results::Comparison::info ? "-" : format_value(m.allowed()));
   }
 }
@@ -80,8 +82,8 @@ int run_verify(const VerifyOptions& o) {
     r.case_id = c->id;
     if (r.title.empty()) r.title = c->title;
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    r.provenance = results::current_provenance(
-        results::sha256_hex(c->id + "@" + build_info::git_commit), 1);
+    r.provenance =
+        results::current_provenance(results::sha256_hex(c->id + "@" + build_info::git_commit), 1);
     results::write_case_result(r, dir);
     print_case(r);
     if (r.verdict() == results::Verdict::fail) ++failed;

@@ -11,8 +11,8 @@
 namespace fbvv::bench {
 namespace {
 
-constexpr double kD = 200e-6;        // Kuwagi Table 1 diameter [m]
-constexpr double kWidth2d = 15.3e-3; // Kuwagi column width [m]
+constexpr double kD = 200e-6;         // Kuwagi Table 1 diameter [m]
+constexpr double kWidth2d = 15.3e-3;  // Kuwagi column width [m]
 constexpr std::size_t kN = 7000;
 
 io::Case kuwagi_base(int dim, bool hertz) {
@@ -66,7 +66,7 @@ io::Case bed_2d(bool hertz, double spacing, double speed, std::uint64_t seed) {
   return c;
 }
 
-constexpr int kSide = 18;              // 18 x 18 shots per lattice layer
+constexpr int kSide = 18;               // 18 x 18 shots per lattice layer
 constexpr double kPitch3d = 1.05 * kD;  // lattice pitch [m]; periodic cell 3.78 mm
 
 /// 3D bed: 7000 shots on a jittered cubic lattice in a box periodic in x and y.
@@ -86,8 +86,8 @@ io::Case bed_3d(int tiles) {
       for (std::size_t k = 0; k < kN; ++k) {
         const std::size_t layer = k / (side * side), in = k % (side * side);
         io::ParticleSpec p;
-        p.position = Vec3((tx * side + in % side + 0.5) * pitch, (ty * side + in / side + 0.5) * pitch,
-                          0.5 * pitch + layer * pitch);
+        p.position = Vec3((tx * side + in % side + 0.5) * pitch,
+                          (ty * side + in / side + 0.5) * pitch, 0.5 * pitch + layer * pitch);
         p.position.x() += 0.02 * kD * rng.uniform(-1, 1);
         p.position.y() += 0.02 * kD * rng.uniform(-1, 1);
         p.radius = 0.5 * kD;

@@ -13,7 +13,7 @@
 namespace fbvv::bench {
 
 struct BenchCase {
-  std::string name;         ///< e.g. "settled-2d", "settled-3d-28k"
+  std::string name;  ///< e.g. "settled-2d", "settled-3d-28k"
   std::string description;
   /// Builds the physical case (also what the peer-code decks reproduce); validated.
   std::function<io::Case()> make_config;

@@ -14,10 +14,7 @@ namespace fbvv::report {
 namespace fs = std::filesystem;
 using results::Json;
 
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 std::string metric_key(const results::CaseResult& r, const results::Metric& m) {
   return r.suite + "/" + r.case_id + "/" + m.name;

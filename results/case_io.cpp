@@ -33,7 +33,6 @@ Json provenance_to_json(const Provenance& p) {
 
 namespace {
 
-
 Json to_json(const CaseResult& r) {
   Json j = Json::object();
   j["schema"] = schema_version;

@@ -9,10 +9,9 @@
 
 namespace fbvv::results {
 
-
 /// A metric judged two-sided against a reference with a relative tolerance.
 inline Metric within_rel(std::string name, double value, double reference, double tol_rel,
-                                  std::string unit, std::string description) {
+                         std::string unit, std::string description) {
   Metric m;
   m.name = std::move(name);
   m.value = value;
@@ -25,16 +24,16 @@ inline Metric within_rel(std::string name, double value, double reference, doubl
 
 /// A metric judged two-sided against a reference with an absolute tolerance.
 inline Metric within_abs(std::string name, double value, double reference, double tol_abs,
-                                  std::string unit, std::string description) {
-  Metric m = within_rel(std::move(name), value, reference, 0.0, std::move(unit),
-                                 std::move(description));
+                         std::string unit, std::string description) {
+  Metric m =
+      within_rel(std::move(name), value, reference, 0.0, std::move(unit), std::move(description));
   m.tol_abs = tol_abs;
   return m;
 }
 
 /// An error metric that must not exceed `bound` (reference 0, comparison upper).
 inline Metric at_most(std::string name, double value, double bound, std::string unit,
-                               std::string description) {
+                      std::string description) {
   Metric m;
   m.name = std::move(name);
   m.value = value;
@@ -47,8 +46,7 @@ inline Metric at_most(std::string name, double value, double bound, std::string 
 }
 
 /// A number reported for information, never judged.
-inline Metric info(std::string name, double value, std::string unit,
-                            std::string description) {
+inline Metric info(std::string name, double value, std::string unit, std::string description) {
   Metric m;
   m.name = std::move(name);
   m.value = value;

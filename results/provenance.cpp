@@ -21,7 +21,6 @@ std::string utc_now_iso8601() {
 
 namespace {
 
-
 std::string host_name() {
   char buf[256] = {};
   if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";

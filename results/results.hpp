@@ -29,7 +29,7 @@ struct Metric {
   double tol_abs = 0.0;
   double tol_rel = 0.0;
   Comparison comparison = Comparison::within;
-  std::string description;          ///< one line: what is measured and against what
+  std::string description;  ///< one line: what is measured and against what
 
   /// The verdict from value, reference, tolerances and comparison.
   Verdict verdict() const;
@@ -46,10 +46,10 @@ struct Series {
 
 /// One curve of a plot: columns of a series.
 struct PlotLine {
-  std::string series;        ///< Series::name
-  std::string x;             ///< column name
-  std::string y;             ///< column name
-  std::string title;         ///< legend entry
+  std::string series;           ///< Series::name
+  std::string x;                ///< column name
+  std::string y;                ///< column name
+  std::string title;            ///< legend entry
   std::string style = "lines";  ///< "lines" | "points" | "linespoints"
 };
 
@@ -70,16 +70,16 @@ struct Provenance {
   std::string cxx_flags;
   std::string build_type;
   std::string fbvv_version;
-  std::string date_utc;      ///< ISO 8601
+  std::string date_utc;  ///< ISO 8601
   std::string host;
-  std::string case_sha256;   ///< hash of the case file or of the case's parameters
+  std::string case_sha256;  ///< hash of the case file or of the case's parameters
   int threads = 1;
 };
 
 /// Everything one case (verification case, campaign case, or run) produced.
 struct CaseResult {
-  std::string suite;   ///< "verification", "validation/kuwagi2000", "run", ...
-  std::string case_id; ///< e.g. "contact-hooke"
+  std::string suite;    ///< "verification", "validation/kuwagi2000", "run", ...
+  std::string case_id;  ///< e.g. "contact-hooke"
   std::string title;
   std::string description;
   Provenance provenance;

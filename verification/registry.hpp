@@ -37,6 +37,6 @@ struct Registrar {
 #define FBVV_VERIFICATION_CASE_CAT2(a, b) a##b
 #define FBVV_VERIFICATION_CASE_CAT(a, b) FBVV_VERIFICATION_CASE_CAT2(a, b)
 /// FBVV_VERIFICATION_CASE("contact-hooke", "Head-on linear spring-dashpot impacts", run_fn);
-#define FBVV_VERIFICATION_CASE(id, title, fn)                                             \
-  static const ::fbvv::verification::Registrar FBVV_VERIFICATION_CASE_CAT(fbvv_case_, \
-                                                                          __LINE__)(id, title, fn)
+#define FBVV_VERIFICATION_CASE(id, title, fn)                                                    \
+  static const ::fbvv::verification::Registrar FBVV_VERIFICATION_CASE_CAT(fbvv_case_, __LINE__)( \
+      id, title, fn)

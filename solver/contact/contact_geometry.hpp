@@ -12,22 +12,22 @@
 namespace fbvv::contact {
 
 struct ContactGeometry {
-  Vec3 normal;              ///< unit vector from i to j
-  double overlap = 0;       ///< delta_n [m], > 0 in contact
-  Vec3 relative_velocity;   ///< v_ij at t_{n+1} (predicted) [m/s]: used by dashpots
+  Vec3 normal;                  ///< unit vector from i to j
+  double overlap = 0;           ///< delta_n [m], > 0 in contact
+  Vec3 relative_velocity;       ///< v_ij at t_{n+1} (predicted) [m/s]: used by dashpots
   Vec3 relative_velocity_half;  ///< v_ij at t_{n+1/2} [m/s]: integrates the tangential spring
-  double reduced_mass = 0;  ///< m* [kg] (wall: m_i)
-  double particle_mass = 0; ///< m_i [kg] (for the "particle" damping-mass reading)
-  double reduced_radius = 0;///< R* [m] (wall: R_i)
-  bool first_step = false;  ///< the contact began during this step
+  double reduced_mass = 0;      ///< m* [kg] (wall: m_i)
+  double particle_mass = 0;     ///< m_i [kg] (for the "particle" damping-mass reading)
+  double reduced_radius = 0;    ///< R* [m] (wall: R_i)
+  bool first_step = false;      ///< the contact began during this step
 };
 
 /// Force on particle i from one contact, split for diagnostics.
 struct ContactForce {
-  Vec3 force = Vec3::Zero();            ///< total force on i [N]
-  double normal_force = 0;              ///< signed normal magnitude, > 0 repulsive [N]
-  Vec3 tangential_force = Vec3::Zero(); ///< on i, in the tangent plane [N]
-  bool sliding = false;                 ///< Coulomb cap active
+  Vec3 force = Vec3::Zero();             ///< total force on i [N]
+  double normal_force = 0;               ///< signed normal magnitude, > 0 repulsive [N]
+  Vec3 tangential_force = Vec3::Zero();  ///< on i, in the tangent plane [N]
+  bool sliding = false;                  ///< Coulomb cap active
 };
 
 /// Rotates the stored tangential spring into the current tangent plane, keeping its

@@ -22,6 +22,8 @@ inline double restitution_from_damping_ratio(double gamma) {
 }
 
 /// Hertz–Mindlin beta = ln e / sqrt(ln^2 e + pi^2) (<= 0).
-inline double hertz_beta_from_restitution(double e) { return -damping_ratio_from_restitution(e); }
+inline double hertz_beta_from_restitution(double e) {
+  return -damping_ratio_from_restitution(e);
+}
 
 }  // namespace fbvv::contact

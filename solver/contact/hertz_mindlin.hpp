@@ -35,7 +35,8 @@ struct HertzMindlinParams {
 class HertzMindlin {
  public:
   explicit HertzMindlin(const HertzMindlinParams& p)
-      : p_(p), damping_factor_(-2.0 * std::sqrt(5.0 / 6.0) * hertz_beta_from_restitution(p.restitution)) {}
+      : p_(p),
+        damping_factor_(-2.0 * std::sqrt(5.0 / 6.0) * hertz_beta_from_restitution(p.restitution)) {}
 
   const HertzMindlinParams& params() const { return p_; }
 
@@ -81,8 +82,8 @@ inline double hertz_duration_coefficient() {
 }
 
 /// Duration of an undamped head-on Hertz collision at approach speed v [s]:
-///   t_H = 2 I delta_max / v,  I = int_0^1 (1 - u^{5/2})^{-1/2} du = Gamma(7/5) sqrt(pi) / Gamma(9/10),
-///   i.e. t_H = 2.943275 delta_max / v = 3.218065 (m*^2 / (K^2 v))^{1/5}.
+///   t_H = 2 I delta_max / v,  I = int_0^1 (1 - u^{5/2})^{-1/2} du = Gamma(7/5) sqrt(pi) /
+///   Gamma(9/10), i.e. t_H = 2.943275 delta_max / v = 3.218065 (m*^2 / (K^2 v))^{1/5}.
 /// (Written with the particle mass m of one of two equal spheres, m* = m/2, the
 /// coefficient is 2.4388: Kuwagi's K11 value 2.44. The 2.9432 of physics.md §1.2 is
 /// the delta_max/v coefficient; see docs/decisions.md.)

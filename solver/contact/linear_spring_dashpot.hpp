@@ -18,7 +18,7 @@ struct LinearSpringDashpotParams {
   double tangential_stiffness = 0;  ///< k_t [N/m]
   double restitution = 1;           ///< e in (0, 1]
   double tangential_restitution = 1;
-  double friction = INFINITY;       ///< mu (inf: no sliding)
+  double friction = INFINITY;               ///< mu (inf: no sliding)
   bool damping_uses_particle_mass = false;  ///< K37 "m" read as m_i instead of m*
 };
 

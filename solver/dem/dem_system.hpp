@@ -25,15 +25,15 @@ namespace fbvv::dem {
 
 struct DemSettings {
   int dimension = 3;
-  double time_step = 1e-6;        ///< [s]
-  Vec3 gravity = Vec3::Zero();    ///< [m/s^2]
+  double time_step = 1e-6;      ///< [s]
+  Vec3 gravity = Vec3::Zero();  ///< [m/s^2]
   PeriodicBox box;
-  double skin = 0;                ///< neighbour skin [m]; <= 0: 0.2 x smallest radius
+  double skin = 0;  ///< neighbour skin [m]; <= 0: 0.2 x smallest radius
   /// Tangential-force lever arm: R_i (false) or R_i - delta/2 to the contact point (true).
   bool torque_arm_to_contact_point = false;
   /// "particle" reading of K37: damp with the particle mass instead of m*.
   bool damping_uses_particle_mass = false;
-  int threads = 0;                ///< 0: OpenMP default
+  int threads = 0;  ///< 0: OpenMP default
   /// Loops over fewer particles (or pairs) than this run on one thread: a parallel
   /// region costs more than the work. Results do not depend on it.
   std::ptrdiff_t parallel_threshold = 2000;

@@ -21,7 +21,7 @@
 namespace fbvv::dem {
 
 struct NeighborListSettings {
-  double skin = 0;            ///< extra search distance [m]; rebuild when any particle moved skin/2
+  double skin = 0;  ///< extra search distance [m]; rebuild when any particle moved skin/2
   double interaction_range = 0;  ///< largest surface gap at which a law acts [m] (0: contact only)
   int dimension = 3;
 };

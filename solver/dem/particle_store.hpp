@@ -9,19 +9,19 @@
 namespace fbvv::dem {
 
 struct ParticleStore {
-  std::vector<Vec3> position;          ///< [m]
-  std::vector<Vec3> velocity;          ///< [m/s] (holds v_{n+1/2} between kick and drift)
-  std::vector<Vec3> angular_velocity;  ///< [rad/s]
+  std::vector<Vec3> position;                    ///< [m]
+  std::vector<Vec3> velocity;                    ///< [m/s] (holds v_{n+1/2} between kick and drift)
+  std::vector<Vec3> angular_velocity;            ///< [rad/s]
   std::vector<Vec3> velocity_predicted;          ///< v_{n+1} estimate used by dashpots [m/s]
   std::vector<Vec3> angular_velocity_predicted;  ///< [rad/s]
-  std::vector<Vec3> force;             ///< total force of the last evaluation [N]
-  std::vector<Vec3> torque;            ///< [N m]
-  std::vector<Vec3> external_force;    ///< e.g. fluid forces, set by the coupling [N]
-  std::vector<double> radius;          ///< [m]
-  std::vector<double> mass;            ///< [kg]
-  std::vector<double> inverse_mass;    ///< 1/m, 0 for fixed particles [1/kg]
-  std::vector<double> inverse_inertia; ///< 1/I, I = (2/5) m R^2 (solid sphere); 0 if fixed
-  std::vector<std::uint32_t> id;       ///< stable identity (input order), survives reordering
+  std::vector<Vec3> force;                       ///< total force of the last evaluation [N]
+  std::vector<Vec3> torque;                      ///< [N m]
+  std::vector<Vec3> external_force;              ///< e.g. fluid forces, set by the coupling [N]
+  std::vector<double> radius;                    ///< [m]
+  std::vector<double> mass;                      ///< [kg]
+  std::vector<double> inverse_mass;              ///< 1/m, 0 for fixed particles [1/kg]
+  std::vector<double> inverse_inertia;  ///< 1/I, I = (2/5) m R^2 (solid sphere); 0 if fixed
+  std::vector<std::uint32_t> id;        ///< stable identity (input order), survives reordering
 
   std::size_t size() const { return position.size(); }
 

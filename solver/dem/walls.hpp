@@ -11,9 +11,9 @@ namespace fbvv::dem {
 
 struct Wall {
   std::string name;
-  Vec3 point = Vec3::Zero();    ///< a point of the plane at t = 0 [m]
-  Vec3 normal = Vec3::UnitY();  ///< unit normal into the domain
-  Vec3 velocity = Vec3::Zero(); ///< rigid translation [m/s]
+  Vec3 point = Vec3::Zero();     ///< a point of the plane at t = 0 [m]
+  Vec3 normal = Vec3::UnitY();   ///< unit normal into the domain
+  Vec3 velocity = Vec3::Zero();  ///< rigid translation [m/s]
 
   /// Signed distance of x from the plane at time t [m].
   double distance(const Vec3& x, double t) const { return (x - point - velocity * t).dot(normal); }

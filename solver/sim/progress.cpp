@@ -38,7 +38,9 @@ void ProgressLine::update(double done, const std::string& extra) {
   print(done, extra, false);
 }
 
-void ProgressLine::finish(const std::string& extra) { print(total_, extra, true); }
+void ProgressLine::finish(const std::string& extra) {
+  print(total_, extra, true);
+}
 
 void ProgressLine::print(double done, const std::string& extra, bool final) {
   const double el = elapsed_s();

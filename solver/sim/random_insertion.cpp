@@ -23,8 +23,9 @@ double draw_diameter(const io::RandomInsertion& s, Random& rng) {
         const double d = s.diameter + s.diameter_std * rng.normal();
         if (d > lo && d < hi && d > 0) return d;
       }
-      throw InputError("particles.random: the Gaussian size distribution puts almost no "
-                       "probability inside [diameter_min, diameter_max]");
+      throw InputError(
+          "particles.random: the Gaussian size distribution puts almost no "
+          "probability inside [diameter_min, diameter_max]");
     }
     case io::SizeDistribution::discrete: {
       const double u = rng.uniform();
@@ -81,7 +82,8 @@ class PlacementGrid {
   };
   std::array<long, 3> coord(const Vec3& x) const {
     std::array<long, 3> c;
-    for (int k = 0; k < 3; ++k) c[k] = static_cast<long>(std::floor((x[k] - box_.min[k]) / cell_[k]));
+    for (int k = 0; k < 3; ++k)
+      c[k] = static_cast<long>(std::floor((x[k] - box_.min[k]) / cell_[k]));
     return wrapped(c);
   }
   std::array<long, 3> wrapped(std::array<long, 3> c) const {
@@ -90,7 +92,8 @@ class PlacementGrid {
     return c;
   }
   static long long key(const std::array<long, 3>& c) {
-    return (static_cast<long long>(c[0]) * 73856093LL) ^ (static_cast<long long>(c[1]) * 19349663LL) ^
+    return (static_cast<long long>(c[0]) * 73856093LL) ^
+           (static_cast<long long>(c[1]) * 19349663LL) ^
            (static_cast<long long>(c[2]) * 83492791LL);
   }
   dem::PeriodicBox box_;

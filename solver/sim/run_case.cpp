@@ -75,28 +75,34 @@ void add_agglomerate_results(const AgglomerateSnapshot& a, results::Series serie
                              results::CaseResult& r) {
   const auto& an = a.analysis;
   auto count = [](std::size_t v) { return static_cast<double>(v); };
-  r.metrics.push_back(results::info("contact_points_total", count(an.contact_points.total), "1",
-                           "particle pairs touching or holding a neck at end_time (Table 2)"));
-  r.metrics.push_back(results::info("contact_points_sintered", count(an.contact_points.sintered), "1",
-                           "pairs whose neck survives the rebound criterion (Table 2)"));
-  r.metrics.push_back(results::info("contact_points_physical_only", count(an.contact_points.physical_only),
-                           "1", "pairs in contact without a surviving neck (Table 2)"));
-  r.metrics.push_back(results::info("true_agglomerates", count(an.true_agglomerates.agglomerate_count), "1",
-                           "components of >= 2 particles linked by surviving necks"));
+  r.metrics.push_back(
+      results::info("contact_points_total", count(an.contact_points.total), "1",
+                    "particle pairs touching or holding a neck at end_time (Table 2)"));
+  r.metrics.push_back(results::info("contact_points_sintered", count(an.contact_points.sintered),
+                                    "1",
+                                    "pairs whose neck survives the rebound criterion (Table 2)"));
+  r.metrics.push_back(results::info("contact_points_physical_only",
+                                    count(an.contact_points.physical_only), "1",
+                                    "pairs in contact without a surviving neck (Table 2)"));
+  r.metrics.push_back(results::info("true_agglomerates",
+                                    count(an.true_agglomerates.agglomerate_count), "1",
+                                    "components of >= 2 particles linked by surviving necks"));
   r.metrics.push_back(results::info("superficial_agglomerates",
-                           count(an.superficial_agglomerates.agglomerate_count), "1",
-                           "components of >= 2 particles linked by contacts or necks"));
-  r.metrics.push_back(results::info("largest_true_agglomerate", count(an.true_agglomerates.largest_size),
-                           "1", "particles in the largest true agglomerate"));
-  r.metrics.push_back(results::info("mean_bonds_per_particle", an.mean_bonds_per_particle, "1",
-                           "sintered neighbours per particle in true agglomerates of 3-100 "
-                           "particles (Table 3)"));
+                                    count(an.superficial_agglomerates.agglomerate_count), "1",
+                                    "components of >= 2 particles linked by contacts or necks"));
+  r.metrics.push_back(results::info("largest_true_agglomerate",
+                                    count(an.true_agglomerates.largest_size), "1",
+                                    "particles in the largest true agglomerate"));
+  r.metrics.push_back(
+      results::info("mean_bonds_per_particle", an.mean_bonds_per_particle, "1",
+                    "sintered neighbours per particle in true agglomerates of 3-100 "
+                    "particles (Table 3)"));
   r.metrics.push_back(results::info("mean_neck_area", a.mean_neck_area, "m^2",
-                           "mean sum A = n_c pi x^2 of the surviving particle necks"));
+                                    "mean sum A = n_c pi x^2 of the surviving particle necks"));
   r.metrics.push_back(results::info("wall_attached_fraction", a.wall_attached_fraction, "1",
-                           "fraction of particles in true components sintered to a wall"));
+                                    "fraction of particles in true components sintered to a wall"));
   r.metrics.push_back(results::info("necks_broken_by_rebound", count(a.necks_broken), "1",
-                           "particle necks failing F_rep < F_c (K21-K28)"));
+                                    "particle necks failing F_rep < F_c (K21-K28)"));
   r.series.push_back(std::move(series));
   r.series.push_back(size_distribution_series("true_agglomerate_sizes", an.true_agglomerates));
   r.series.push_back(
@@ -208,15 +214,18 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
   r.wall_time_s = wall;
   const double particle_steps = static_cast<double>(sys.particles().size()) * n_steps;
   const auto e = sys.energy();
-  r.metrics.push_back(results::info("particles", sys.particles().size(), "1", "number of particles"));
+  r.metrics.push_back(
+      results::info("particles", sys.particles().size(), "1", "number of particles"));
   r.metrics.push_back(results::info("steps", n_steps, "1", "time steps integrated"));
   r.metrics.push_back(results::info("final_kinetic_energy", e.translational + e.rotational, "J",
-                           "kinetic energy at end_time"));
-  r.metrics.push_back(results::info("final_contacts", sys.contact_count(), "1", "contacts at end_time"));
+                                    "kinetic energy at end_time"));
   r.metrics.push_back(
-      results::info("neighbor_rebuilds", sys.neighbors().rebuild_count(), "1", "neighbour-list rebuilds"));
-  r.metrics.push_back(results::info("particle_steps_per_second", wall > 0 ? particle_steps / wall : NAN,
-                           "1/s", "throughput of this run (wall clock, includes output)"));
+      results::info("final_contacts", sys.contact_count(), "1", "contacts at end_time"));
+  r.metrics.push_back(results::info("neighbor_rebuilds", sys.neighbors().rebuild_count(), "1",
+                                    "neighbour-list rebuilds"));
+  r.metrics.push_back(results::info("particle_steps_per_second",
+                                    wall > 0 ? particle_steps / wall : NAN, "1/s",
+                                    "throughput of this run (wall clock, includes output)"));
   r.series.push_back(std::move(energy));
   r.plots.push_back(
       {"energy",

@@ -74,7 +74,8 @@ Drift run_cluster(double dt, double mu, io::ContactModel model, double t_end) {
     sys.step();
     const double e = sys.energy().total();
     d.energy_max_rel = std::max(d.energy_max_rel, std::abs(e - e0) / e0);
-    d.momentum_max_rel = std::max(d.momentum_max_rel, (sys.linear_momentum() - p0).norm() / p_scale);
+    d.momentum_max_rel =
+        std::max(d.momentum_max_rel, (sys.linear_momentum() - p0).norm() / p_scale);
     d.angular_max_rel = std::max(d.angular_max_rel, (sys.angular_momentum() - l0).norm() / l_scale);
     if (s % std::max<std::size_t>(1, n / 200) == 0)
       d.rows.push_back({sys.time(), (e - e0) / e0, static_cast<double>(sys.contact_count())});
@@ -111,7 +112,8 @@ results::CaseResult run(const Context&) {
                                  "observed order of the max relative energy error (frictionless)"));
   r.metrics.push_back(info("energy_max_rel_error_dt_td40", errs[1], "1",
                            "max relative energy error at dt = t_d/40, frictionless"));
-  const Drift stick = run_cluster(t_d / 40, INFINITY, io::ContactModel::linear_spring_dashpot, t_end);
+  const Drift stick =
+      run_cluster(t_d / 40, INFINITY, io::ContactModel::linear_spring_dashpot, t_end);
   r.metrics.push_back(at_most("angular_momentum_drift_sticking", stick.angular_max_rel, 1e-12, "1",
                               "max |L(t) - L(0)| / scale with sticking friction (round-off)"));
   r.metrics.push_back(at_most("linear_momentum_drift_sticking", stick.momentum_max_rel, 1e-12, "1",
@@ -121,11 +123,20 @@ results::CaseResult run(const Context&) {
                            "tangential spring is still loaded when its contact separates, and "
                            "that elastic energy leaves the system (a property of the model)"));
   r.series.push_back(std::move(conv));
-  r.plots.push_back({"energy_drift", "Relative energy error, frictionless elastic cluster (dt = t_d/40)",
-                     "t [s]", "(E - E0)/E0", false, false,
+  r.plots.push_back({"energy_drift",
+                     "Relative energy error, frictionless elastic cluster (dt = t_d/40)",
+                     "t [s]",
+                     "(E - E0)/E0",
+                     false,
+                     false,
                      {{"energy_drift", "t [s]", "energy_rel_error [1]", "DEM", "lines"}}});
-  r.plots.push_back({"energy_order", "Energy error vs time step", "dt [s]", "max |E - E0|/E0", true,
-                     true, {{"energy_order", "dt [s]", "energy_error [1]", "DEM", "linespoints"}}});
+  r.plots.push_back({"energy_order",
+                     "Energy error vs time step",
+                     "dt [s]",
+                     "max |E - E0|/E0",
+                     true,
+                     true,
+                     {{"energy_order", "dt [s]", "energy_error [1]", "DEM", "linespoints"}}});
   return r;
 }
 

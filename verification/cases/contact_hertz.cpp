@@ -111,8 +111,9 @@ results::CaseResult run(const Context&) {
       const double m = 4.0 / 3.0 * constants::pi * std::pow(b.radius, 3) * b.density;
       const double m_star = wall ? m : m / 2;
       const double r_star = wall ? b.radius : b.radius / 2;
-      const double e_star = wall ? contact::effective_youngs_modulus(b.youngs, b.poisson, INFINITY, 0)
-                                 : contact::effective_youngs_modulus(b.youngs, b.poisson, b.youngs, b.poisson);
+      const double e_star =
+          wall ? contact::effective_youngs_modulus(b.youngs, b.poisson, INFINITY, 0)
+               : contact::effective_youngs_modulus(b.youngs, b.poisson, b.youngs, b.poisson);
       const double k = contact::hertz_constant(e_star, r_star);
       const double t_h = contact::hertz_contact_duration(m_star, k, b.speed);
       const double x_max = contact::hertz_max_overlap(m_star, k, b.speed);
@@ -130,16 +131,16 @@ results::CaseResult run(const Context&) {
                                      "DEM undamped duration at dt = t_H/50 vs closed form (1 %)"));
       r.metrics.push_back(within_rel("dem_max_overlap_" + tag, dm.max_overlap, x_max, 1e-2, "m",
                                      "DEM max overlap at dt = t_H/50 vs closed form"));
-      const double v_after = wall ? dm.velocity_after[0].y()
-                                  : dm.velocity_after[1].x() - dm.velocity_after[0].x();
-      r.metrics.push_back(within_rel("dem_restitution_undamped_" + tag, v_after / b.speed, 1.0, 5e-3,
-                                     "1", "DEM undamped restitution at dt = t_H/50 (0.5 %)"));
+      const double v_after =
+          wall ? dm.velocity_after[0].y() : dm.velocity_after[1].x() - dm.velocity_after[0].x();
+      r.metrics.push_back(within_rel("dem_restitution_undamped_" + tag, v_after / b.speed, 1.0,
+                                     5e-3, "1", "DEM undamped restitution at dt = t_H/50 (0.5 %)"));
       // Damped Hertz–Mindlin, e = 0.9: CVODE reference vs DEM.
       const double damping = -2 * std::sqrt(5.0 / 6.0) * contact::hertz_beta_from_restitution(0.9);
       const CvodeImpact cd = cvode_impact({m_star, k, damping, e_star, r_star}, b.speed, t_h);
       const auto dd = dem_impact(b, wall, 0.9, t_h / 50);
-      const double vd = wall ? dd.velocity_after[0].y()
-                             : dd.velocity_after[1].x() - dd.velocity_after[0].x();
+      const double vd =
+          wall ? dd.velocity_after[0].y() : dd.velocity_after[1].x() - dd.velocity_after[0].x();
       r.metrics.push_back(within_rel("dem_duration_damped_" + tag, dd.duration(), cd.duration, 1e-2,
                                      "s", "DEM damped (e = 0.9) duration vs CVODE (1 %)"));
       r.metrics.push_back(within_rel("dem_restitution_damped_" + tag, vd / b.speed, cd.restitution,
@@ -150,15 +151,17 @@ results::CaseResult run(const Context&) {
         // Kuwagi K11 with K13's alpha and the particle mass m.
         const double alpha = b.youngs * std::sqrt(2 * b.radius) / (3 * (1 - b.poisson * b.poisson));
         const double t_k11 = 2.44 * std::pow(m * m / (alpha * alpha * b.speed), 0.2);
-        r.metrics.push_back(within_rel("k11_paper_vs_exact", t_k11, t_h, 1e-3, "s",
-                                       "Kuwagi K11 (2.44 (m^2/(alpha^2 v))^(1/5)) vs exact t_H: "
-                                       "2.44 is the exact constant rounded, written with m = 2 m*"));
+        r.metrics.push_back(
+            within_rel("k11_paper_vs_exact", t_k11, t_h, 1e-3, "s",
+                       "Kuwagi K11 (2.44 (m^2/(alpha^2 v))^(1/5)) vs exact t_H: "
+                       "2.44 is the exact constant rounded, written with m = 2 m*"));
         r.metrics.push_back(info("exact_coefficient_with_particle_mass", coef * std::pow(4.0, -0.2),
                                  "1", "exact K11 coefficient when written with the particle mass"));
         results::Series s{"overlap_steel_pp", {"t [s]", "overlap_dem [m]", "force_dem [N]"}, {}};
         for (const auto& row : dm.samples) s.rows.push_back(row);
         r.series.push_back(std::move(s));
-        results::Series ref{"overlap_steel_pp_ref", {"t [s]", "overlap_cvode [m]", "force_cvode [N]"}, {}};
+        results::Series ref{
+            "overlap_steel_pp_ref", {"t [s]", "overlap_cvode [m]", "force_cvode [N]"}, {}};
         CvodeOptions opt;
         opt.rtol = 1e-12;
         opt.atol_per_component = {1e-14 * b.speed * t_h, 1e-14 * b.speed};
@@ -174,14 +177,24 @@ results::CaseResult run(const Context&) {
           ref.rows.push_back({t, std::max(y[0], 0.0), k * std::pow(std::max(y[0], 0.0), 1.5)});
         }
         r.series.push_back(std::move(ref));
-        r.plots.push_back({"overlap_steel_pp", "Hertz overlap, steel shots head-on at 0.5 m/s",
-                           "t - t_start [s]", "overlap [m]", false, false,
-                           {{"overlap_steel_pp_ref", "t [s]", "overlap_cvode [m]", "CVODE reference", "lines"},
-                            {"overlap_steel_pp", "t [s]", "overlap_dem [m]", "DEM, dt = t_H/50", "points"}}});
-        r.plots.push_back({"force_steel_pp", "Hertz normal force, steel shots head-on at 0.5 m/s",
-                           "t - t_start [s]", "normal force [N]", false, false,
-                           {{"overlap_steel_pp_ref", "t [s]", "force_cvode [N]", "CVODE reference", "lines"},
-                            {"overlap_steel_pp", "t [s]", "force_dem [N]", "DEM, dt = t_H/50", "points"}}});
+        r.plots.push_back(
+            {"overlap_steel_pp",
+             "Hertz overlap, steel shots head-on at 0.5 m/s",
+             "t - t_start [s]",
+             "overlap [m]",
+             false,
+             false,
+             {{"overlap_steel_pp_ref", "t [s]", "overlap_cvode [m]", "CVODE reference", "lines"},
+              {"overlap_steel_pp", "t [s]", "overlap_dem [m]", "DEM, dt = t_H/50", "points"}}});
+        r.plots.push_back(
+            {"force_steel_pp",
+             "Hertz normal force, steel shots head-on at 0.5 m/s",
+             "t - t_start [s]",
+             "normal force [N]",
+             false,
+             false,
+             {{"overlap_steel_pp_ref", "t [s]", "force_cvode [N]", "CVODE reference", "lines"},
+              {"overlap_steel_pp", "t [s]", "force_dem [N]", "DEM, dt = t_H/50", "points"}}});
         std::vector<double> hs, errs;
         for (int div : {25, 50, 100, 200}) {
           const auto d = dem_impact(b, wall, 1.0, t_h / div);
@@ -195,10 +208,15 @@ results::CaseResult run(const Context&) {
       }
     }
   r.series.push_back(std::move(conv));
-  r.plots.push_back({"dt_sweep", "Hertz: DEM error vs time step (steel, head-on)", "dt [s]",
-                     "relative error", true, true,
-                     {{"dt_sweep", "dt [s]", "duration_error [1]", "duration", "linespoints"},
-                      {"dt_sweep", "dt [s]", "max_overlap_error [1]", "max overlap", "linespoints"}}});
+  r.plots.push_back(
+      {"dt_sweep",
+       "Hertz: DEM error vs time step (steel, head-on)",
+       "dt [s]",
+       "relative error",
+       true,
+       true,
+       {{"dt_sweep", "dt [s]", "duration_error [1]", "duration", "linespoints"},
+        {"dt_sweep", "dt [s]", "max_overlap_error [1]", "max overlap", "linespoints"}}});
   return r;
 }
 

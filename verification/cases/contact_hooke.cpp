@@ -13,8 +13,8 @@
 // from 0 to eta v at contact onset; inside one step that jump is integrated with an
 // error of eta v (dt/2 - tau) (tau: time from onset to the next step), i.e. first
 // order unless the onset falls mid-step. The case measures both: onset phase 1/2
-// (second order expected) and onset phase 0.05, just after a step (first order expected), and e = 1,
-// where the force is continuous (second order).
+// (second order expected) and onset phase 0.05, just after a step (first order expected), and e =
+// 1, where the force is continuous (second order).
 #include <fmt/core.h>
 
 #include <cmath>
@@ -31,12 +31,14 @@ namespace fbvv::verification {
 namespace {
 
 // Kuwagi 2000 Table 1 steel shot.
-constexpr double kRadius = 100e-6;   // m
-constexpr double kDensity = 7800;    // kg/m^3
-constexpr double kStiffness = 800;   // N/m
-constexpr double kApproach = 0.5;    // relative approach speed, m/s
+constexpr double kRadius = 100e-6;  // m
+constexpr double kDensity = 7800;   // kg/m^3
+constexpr double kStiffness = 800;  // N/m
+constexpr double kApproach = 0.5;   // relative approach speed, m/s
 
-double sphere_mass() { return 4.0 / 3.0 * constants::pi * std::pow(kRadius, 3) * kDensity; }
+double sphere_mass() {
+  return 4.0 / 3.0 * constants::pi * std::pow(kRadius, 3) * kDensity;
+}
 
 struct ClosedForm {
   double duration, restitution, omega_d, zeta, omega_n;
@@ -109,14 +111,14 @@ ImpactMeasurement dem_collision(bool wall, double e, double dt, double onset_pha
   if (wall) {
     const double gap = kApproach * gap_steps * dt;
     c.walls.push_back({"floor", Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3::Zero()});
-    c.particles.list.push_back({Vec3(0, kRadius + gap, 0), Vec3(0, -kApproach, 0), Vec3::Zero(),
-                                kRadius, false});
+    c.particles.list.push_back(
+        {Vec3(0, kRadius + gap, 0), Vec3(0, -kApproach, 0), Vec3::Zero(), kRadius, false});
   } else {
     const double gap = kApproach * gap_steps * dt;  // closing speed kApproach
-    c.particles.list.push_back({Vec3(-kRadius - gap / 2, 0, 0), Vec3(kApproach / 2, 0, 0),
-                                Vec3::Zero(), kRadius, false});
-    c.particles.list.push_back({Vec3(kRadius + gap / 2, 0, 0), Vec3(-kApproach / 2, 0, 0),
-                                Vec3::Zero(), kRadius, false});
+    c.particles.list.push_back(
+        {Vec3(-kRadius - gap / 2, 0, 0), Vec3(kApproach / 2, 0, 0), Vec3::Zero(), kRadius, false});
+    c.particles.list.push_back(
+        {Vec3(kRadius + gap / 2, 0, 0), Vec3(-kApproach / 2, 0, 0), Vec3::Zero(), kRadius, false});
   }
   return run_binary_impact(c, 1e-2);
 }
@@ -135,14 +137,17 @@ results::CaseResult run(const Context&) {
       "the DEM integrator from dt = t_d/50 ... t_d/400.";
   const double m = sphere_mass();
 
-  results::Series order{"order", {"dt [s]", "restitution_error_pp [1]", "duration_error_pp [1]",
-                                  "restitution_error_pw [1]", "restitution_error_e1 [1]"}, {}};
+  results::Series order{"order",
+                        {"dt [s]", "restitution_error_pp [1]", "duration_error_pp [1]",
+                         "restitution_error_pw [1]", "restitution_error_e1 [1]"},
+                        {}};
   double worst_cvode = 0;
   for (bool wall : {false, true}) {
     const std::string tag = wall ? "pw" : "pp";
     const double m_star = wall ? m : m / 2;
     for (double e : {0.5, 0.7, 0.9, 1.0}) {
-      const double eta = 2 * contact::damping_ratio_from_restitution(e) * std::sqrt(kStiffness * m_star);
+      const double eta =
+          2 * contact::damping_ratio_from_restitution(e) * std::sqrt(kStiffness * m_star);
       const ClosedForm cf = closed_form(kStiffness, m_star, eta);
       const std::string et = fmt::format("{}_e{:.1f}", tag, e);
       // Closed form reproduces the requested e (K37 inverted): exact to round-off.
@@ -165,8 +170,10 @@ results::CaseResult run(const Context&) {
       r.metrics.push_back(within_rel("dem_duration_" + et, dm.duration(), cf.duration, 1e-2, "s",
                                      "DEM contact duration at dt = t_d/50 vs closed form (1 %)"));
       if (e == 0.9) {
-        results::Series s{"overlap_" + tag, {"t [s]", "overlap_dem [m]", "overlap_exact [m]",
-                                              "force_dem [N]", "force_exact [N]"}, {}};
+        results::Series s{
+            "overlap_" + tag,
+            {"t [s]", "overlap_dem [m]", "overlap_exact [m]", "force_dem [N]", "force_exact [N]"},
+            {}};
         for (const auto& row : dm.samples) {
           const double t = row[0];
           const double x = t < cf.duration ? closed_overlap(cf, kApproach, t) : 0.0;
@@ -178,16 +185,23 @@ results::CaseResult run(const Context&) {
           s.rows.push_back({t, row[1], x, row[2], kStiffness * x + eta * xd});
         }
         r.series.push_back(std::move(s));
-        r.plots.push_back({"overlap_" + tag,
-                           fmt::format("Overlap, e = 0.9, {} (dt = t_d/50)",
-                                       wall ? "particle-wall" : "particle-particle"),
-                           "t - t_start [s]", "overlap [m]", false, false,
-                           {{"overlap_" + tag, "t [s]", "overlap_exact [m]", "closed form (K22)", "lines"},
-                            {"overlap_" + tag, "t [s]", "overlap_dem [m]", "DEM", "points"}}});
+        r.plots.push_back(
+            {"overlap_" + tag,
+             fmt::format("Overlap, e = 0.9, {} (dt = t_d/50)",
+                         wall ? "particle-wall" : "particle-particle"),
+             "t - t_start [s]",
+             "overlap [m]",
+             false,
+             false,
+             {{"overlap_" + tag, "t [s]", "overlap_exact [m]", "closed form (K22)", "lines"},
+              {"overlap_" + tag, "t [s]", "overlap_dem [m]", "DEM", "points"}}});
         r.plots.push_back({"force_" + tag,
                            fmt::format("Normal force, e = 0.9, {} (dt = t_d/50)",
                                        wall ? "particle-wall" : "particle-particle"),
-                           "t - t_start [s]", "normal force [N]", false, false,
+                           "t - t_start [s]",
+                           "normal force [N]",
+                           false,
+                           false,
                            {{"overlap_" + tag, "t [s]", "force_exact [N]", "closed form", "lines"},
                             {"overlap_" + tag, "t [s]", "force_dem [N]", "DEM", "points"}}});
       }
@@ -200,7 +214,8 @@ results::CaseResult run(const Context&) {
   const double e = 0.9;
   auto ref_for = [&](bool wall, double ee) {
     const double m_star = wall ? m : m / 2;
-    const double eta = 2 * contact::damping_ratio_from_restitution(ee) * std::sqrt(kStiffness * m_star);
+    const double eta =
+        2 * contact::damping_ratio_from_restitution(ee) * std::sqrt(kStiffness * m_star);
     return closed_form(kStiffness, m_star, eta);
   };
   const ClosedForm cf_pp = ref_for(false, e), cf_pw = ref_for(true, e), cf_e1 = ref_for(false, 1.0);
@@ -225,8 +240,8 @@ results::CaseResult run(const Context&) {
   for (int divisions : {400, 800, 1600, 3200}) {
     const double dt = cf_pp.duration / divisions;
     hs0.push_back(dt);
-    err_0.push_back(rel_error(dem_restitution(dem_collision(false, e, dt, 0.05), false),
-                              cf_pp.restitution));
+    err_0.push_back(
+        rel_error(dem_restitution(dem_collision(false, e, dt, 0.05), false), cf_pp.restitution));
     onset.rows.push_back({dt, err_0.back()});
   }
   r.metrics.push_back(within_abs("order_restitution_pp", observed_order(hs, err_e), 2.0, 0.2, "1",
@@ -243,13 +258,21 @@ results::CaseResult run(const Context&) {
                                  "observed order, e = 1 (continuous force)"));
   r.series.push_back(std::move(order));
   r.series.push_back(std::move(onset));
-  r.plots.push_back({"order", "Observed order of accuracy (linear spring-dashpot)", "dt [s]",
-                     "relative error", true, true,
-                     {{"order", "dt [s]", "restitution_error_pp [1]", "restitution, pp, onset mid-step", "linespoints"},
-                      {"order", "dt [s]", "duration_error_pp [1]", "duration, pp", "linespoints"},
-                      {"order", "dt [s]", "restitution_error_pw [1]", "restitution, particle-wall", "linespoints"},
-                      {"order_onset", "dt [s]", "restitution_error_phase0 [1]", "restitution, onset just after a step", "linespoints"},
-                      {"order", "dt [s]", "restitution_error_e1 [1]", "restitution, e = 1", "linespoints"}}});
+  r.plots.push_back(
+      {"order",
+       "Observed order of accuracy (linear spring-dashpot)",
+       "dt [s]",
+       "relative error",
+       true,
+       true,
+       {{"order", "dt [s]", "restitution_error_pp [1]", "restitution, pp, onset mid-step",
+         "linespoints"},
+        {"order", "dt [s]", "duration_error_pp [1]", "duration, pp", "linespoints"},
+        {"order", "dt [s]", "restitution_error_pw [1]", "restitution, particle-wall",
+         "linespoints"},
+        {"order_onset", "dt [s]", "restitution_error_phase0 [1]",
+         "restitution, onset just after a step", "linespoints"},
+        {"order", "dt [s]", "restitution_error_e1 [1]", "restitution, e = 1", "linespoints"}}});
 
   // The other reading of K37's "m": damping with the particle mass.
   const double gamma = contact::damping_ratio_from_restitution(e);

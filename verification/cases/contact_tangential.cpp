@@ -26,7 +26,9 @@ namespace {
 
 constexpr double kR = 100e-6, kRho = 7800, kKn = 800;  // Kuwagi steel shot
 
-io::Material steel() { return {kRho, 8e10, 0.28}; }
+io::Material steel() {
+  return {kRho, 8e10, 0.28};
+}
 
 struct Rebound {
   double vx, vy, w;
@@ -63,8 +65,10 @@ results::CaseResult run(const Context&) {
   const double t_n = constants::pi * std::sqrt(m / kKn);  // wall contact duration
   const double dt = t_n / 200;
   const double vy = 0.2;
-  results::Series angles{"oblique", {"tan_incidence [1]", "vc_ratio_dem [1]", "vc_ratio_exact [1]",
-                                     "spin_dem [rad/s]", "spin_exact [rad/s]"}, {}};
+  results::Series angles{"oblique",
+                         {"tan_incidence [1]", "vc_ratio_dem [1]", "vc_ratio_exact [1]",
+                          "spin_dem [rad/s]", "spin_exact [rad/s]"},
+                         {}};
   auto add_case = [&](const std::string& tag, const io::ContactSettings& cs, double vx,
                       double vc_after_exact, bool record) {
     const double vc = vx;  // no initial spin
@@ -96,10 +100,15 @@ results::CaseResult run(const Context&) {
     add_case(fmt::format("slide_tan{:.1f}", tan_in), linear(2.0 / 7.0, mu), vx, vc_after, true);
   }
   r.series.push_back(std::move(angles));
-  r.plots.push_back({"oblique", "Oblique impacts, gross sliding (mu = 0.1): contact-point velocity ratio",
-                     "tan(incidence angle)", "v_c' / v_c", false, false,
-                     {{"oblique", "tan_incidence [1]", "vc_ratio_exact [1]", "closed form", "lines"},
-                      {"oblique", "tan_incidence [1]", "vc_ratio_dem [1]", "DEM", "points"}}});
+  r.plots.push_back(
+      {"oblique",
+       "Oblique impacts, gross sliding (mu = 0.1): contact-point velocity ratio",
+       "tan(incidence angle)",
+       "v_c' / v_c",
+       false,
+       false,
+       {{"oblique", "tan_incidence [1]", "vc_ratio_exact [1]", "closed form", "lines"},
+        {"oblique", "tan_incidence [1]", "vc_ratio_dem [1]", "DEM", "points"}}});
 
   // Hertz–Mindlin in gross sliding: same closed form (the impulse ratio is mu).
   {
@@ -111,10 +120,12 @@ results::CaseResult run(const Context&) {
     const double vc_after = vx - 3.5 * mu * 2.0 * vy;
     const double j = m * (vc_after - vx) / 3.5;
     const Rebound d = dem_oblique(cs, vx, vy, 2e-9);
-    r.metrics.push_back(within_rel("hertz_mindlin_rebound_vx_slide", d.vx, vx + j / m, 1e-2, "m/s",
-                                   "Hertz-Mindlin gross sliding: tangential rebound vs closed form"));
-    r.metrics.push_back(within_rel("hertz_mindlin_rebound_spin_slide", d.w, j / (0.4 * m * kR), 1e-2,
-                                   "rad/s", "Hertz-Mindlin gross sliding: spin vs closed form"));
+    r.metrics.push_back(
+        within_rel("hertz_mindlin_rebound_vx_slide", d.vx, vx + j / m, 1e-2, "m/s",
+                   "Hertz-Mindlin gross sliding: tangential rebound vs closed form"));
+    r.metrics.push_back(within_rel("hertz_mindlin_rebound_spin_slide", d.w, j / (0.4 * m * kR),
+                                   1e-2, "rad/s",
+                                   "Hertz-Mindlin gross sliding: spin vs closed form"));
   }
 
   // Sliding to rolling on a floor (gravity, mu = 0.3, e = 0.9).
@@ -127,8 +138,8 @@ results::CaseResult run(const Context&) {
     c.particles.list.push_back({Vec3(0, kR - delta0, 0), Vec3(v0, 0, 0), Vec3::Zero(), kR, false});
     dem::DemSystem sys = sim::build_dem_system(c);
     const auto& p = sys.particles();
-    results::Series roll{"rolling", {"t [s]", "v_dem [m/s]", "Rw_dem [m/s]", "v_exact [m/s]",
-                                     "Rw_exact [m/s]"}, {}};
+    results::Series roll{
+        "rolling", {"t [s]", "v_dem [m/s]", "Rw_dem [m/s]", "v_exact [m/s]", "Rw_exact [m/s]"}, {}};
     const double t_roll = 2 * v0 / (7 * mu_r * g), v_roll = 5.0 / 7.0 * v0;
     double prev_slip = v0, prev_t = 0, prev_v = v0, t_found = NAN, v_found = NAN;
     while (sys.time() < 2 * t_roll) {
@@ -154,11 +165,16 @@ results::CaseResult run(const Context&) {
                                    "time to pure rolling vs 2 v0/(7 mu g)"));
     r.metrics.push_back(within_rel("rolling_velocity", v_found, v_roll, 1e-2, "m/s",
                                    "velocity at pure rolling vs 5/7 v0"));
-    r.metrics.push_back(within_rel("rolling_velocity_final", p.velocity[0].x(), v_roll, 1e-2, "m/s",
-                                   "velocity after rolling for t_roll more (no rolling resistance)"));
+    r.metrics.push_back(
+        within_rel("rolling_velocity_final", p.velocity[0].x(), v_roll, 1e-2, "m/s",
+                   "velocity after rolling for t_roll more (no rolling resistance)"));
     r.series.push_back(std::move(roll));
-    r.plots.push_back({"rolling", "Sphere sliding to pure rolling (mu = 0.3)", "t [s]",
-                       "velocity [m/s]", false, false,
+    r.plots.push_back({"rolling",
+                       "Sphere sliding to pure rolling (mu = 0.3)",
+                       "t [s]",
+                       "velocity [m/s]",
+                       false,
+                       false,
                        {{"rolling", "t [s]", "v_exact [m/s]", "v, closed form", "lines"},
                         {"rolling", "t [s]", "Rw_exact [m/s]", "R w, closed form", "lines"},
                         {"rolling", "t [s]", "v_dem [m/s]", "v, DEM", "points"},

@@ -16,8 +16,8 @@
 namespace fbvv::verification {
 
 struct ImpactMeasurement {
-  double t_start = 0;   ///< contact start [s]
-  double t_end = 0;     ///< separation [s]
+  double t_start = 0;  ///< contact start [s]
+  double t_end = 0;    ///< separation [s]
   double duration() const { return t_end - t_start; }
   double max_overlap = 0;          ///< [m] (parabolic interpolation of the peak)
   double max_normal_force = 0;     ///< [N] largest sampled

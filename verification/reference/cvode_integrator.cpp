@@ -45,7 +45,9 @@ struct CvodeIntegrator::Impl {
 
 namespace {
 void check(int flag, const char* what) {
-  if (flag < 0) throw NumericalError(std::string("CVODE: ") + what + " failed (flag " + std::to_string(flag) + ")");
+  if (flag < 0)
+    throw NumericalError(std::string("CVODE: ") + what + " failed (flag " + std::to_string(flag) +
+                         ")");
 }
 }  // namespace
 

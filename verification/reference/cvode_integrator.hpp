@@ -14,14 +14,14 @@ using OdeEvent = std::function<double(double t, const double* y)>;
 
 struct CvodeOptions {
   double rtol = 1e-12;
-  double atol = 1e-20;      ///< absolute tolerance, same for every component
+  double atol = 1e-20;  ///< absolute tolerance, same for every component
   /// Per-component absolute tolerances (overrides atol when not empty). Needed when
   /// components have different scales or pass through zero (a velocity at a turning
   /// point cannot be held to an absolute error below its round-off).
   std::vector<double> atol_per_component;
-  long max_steps = 2000000; ///< internal steps per output call
-  bool stiff = false;       ///< BDF + dense Newton (true) or Adams + fixed point (false)
-  double max_step = 0;      ///< 0: no limit [s]
+  long max_steps = 2000000;  ///< internal steps per output call
+  bool stiff = false;        ///< BDF + dense Newton (true) or Adams + fixed point (false)
+  double max_step = 0;       ///< 0: no limit [s]
 };
 
 class CvodeIntegrator {

@@ -25,10 +25,11 @@ results::CaseResult run(const Context&) {
       "Small 3D-slab CFD-DEM bed (about 200 glass spheres, 1 mm, in air), Kuwagi drag with the "
       "resolved pressure-gradient force, above u_mf; Delta P averaged over 0.3 s.";
   using B = SmallFluidBed;
-  const double umf = coupling::wen_yu_minimum_fluidization_velocity(B::d, B::rho_p,
-                                                                    {B::mu, B::rho_g}, B::g);
+  const double umf =
+      coupling::wen_yu_minimum_fluidization_velocity(B::d, B::rho_p, {B::mu, B::rho_g}, B::g);
   r.metrics.push_back(info("u_mf_wen_yu", umf, "m/s", "Wen & Yu u_mf of the bed"));
-  results::Series ts{"fluidized_dp_t", {"t [s]", "dP 1.5 umf [Pa]", "dP 2 umf [Pa]", "W/A [Pa]"}, {}};
+  results::Series ts{
+      "fluidized_dp_t", {"t [s]", "dP 1.5 umf [Pa]", "dP 2 umf [Pa]", "W/A [Pa]"}, {}};
   std::vector<std::vector<double>> columns(2);
   double wa = 0;
   int k_col = 0;
@@ -57,8 +58,8 @@ results::CaseResult run(const Context&) {
     const std::string tag = fmt::format("{:.1f}umf", f);
     r.metrics.push_back(within_rel("mean_dp_over_weight_" + tag, mean / wa, 1.0, 0.03, "1",
                                    fmt::format("U = {} u_mf: time-averaged dP A / W", f)));
-    r.metrics.push_back(info("mean_fluid_force_over_weight_" + tag, force / count / bed.weight,
-                             "1", "time-averaged sum of the fluid forces on the particles / W"));
+    r.metrics.push_back(info("mean_fluid_force_over_weight_" + tag, force / count / bed.weight, "1",
+                             "time-averaged sum of the fluid forces on the particles / W"));
     r.metrics.push_back(info("plate_force_over_weight_" + tag, plate / count / bed.weight, "1",
                              "time-averaged distributor-plate contact force / W"));
     r.metrics.push_back(info("side_and_lid_force_over_weight_" + tag,
@@ -81,8 +82,7 @@ results::CaseResult run(const Context&) {
   return r;
 }
 
-FBVV_VERIFICATION_CASE("fluidized-weight", "Fluidized bed: time-averaged dP = weight / area",
-                       run);
+FBVV_VERIFICATION_CASE("fluidized-weight", "Fluidized bed: time-averaged dP = weight / area", run);
 
 }  // namespace
 }  // namespace fbvv::verification

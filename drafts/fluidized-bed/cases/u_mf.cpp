@@ -33,8 +33,8 @@ void synthetic(results::CaseResult& r) {
     c.pressure_drop.push_back(std::min(1000 * u, 600.0));
   }
   const auto d = analysis::extract_defluidization(c);
-  r.metrics.push_back(at_most("synthetic_defluidization_error", std::abs(d.u_ms - 0.6) / 0.6,
-                              1e-12, "1", "two-line synthetic curve: |u - 0.6| / 0.6"));
+  r.metrics.push_back(at_most("synthetic_defluidization_error", std::abs(d.u_ms - 0.6) / 0.6, 1e-12,
+                              "1", "two-line synthetic curve: |u - 0.6| / 0.6"));
   // Parabola with vertex at 0.63 m/s, sampled every 0.1 m/s.
   analysis::PressureCurve p;
   for (double u = 0.1; u < 1.25; u += 0.1) {
@@ -42,8 +42,8 @@ void synthetic(results::CaseResult& r) {
     p.pressure_drop.push_back(700 - 2000 * (u - 0.63) * (u - 0.63));
   }
   const auto f = analysis::extract_fluidization_peak(p);
-  r.metrics.push_back(at_most("synthetic_peak_error", std::abs(f.u_peak - 0.63) / 0.63, 1e-12,
-                              "1", "parabolic synthetic curve: |u_peak - 0.63| / 0.63"));
+  r.metrics.push_back(at_most("synthetic_peak_error", std::abs(f.u_peak - 0.63) / 0.63, 1e-12, "1",
+                              "parabolic synthetic curve: |u_peak - 0.63| / 0.63"));
 }
 
 results::CaseResult run(const Context&) {
@@ -96,32 +96,31 @@ results::CaseResult run(const Context&) {
                            "fluidization branch: velocity of the pressure peak"));
   r.metrics.push_back(info("eps_settled", eps_settled, "1", "settled bed voidage (bed height)"));
   r.metrics.push_back(info("u_mf_ergun", umf_ergun, "m/s", "Ergun root at the settled voidage"));
-  r.metrics.push_back(info("plateau_over_weight", defl.plateau / wa, "1",
-                           "defluidization plateau dP A / W"));
-  results::Series s{"u_mf_curve",
-                    {"U [m/s]", "dP up [Pa]", "dP down [Pa]", "Ergun [Pa]", "W/A [Pa]"},
-                    {}};
+  r.metrics.push_back(
+      info("plateau_over_weight", defl.plateau / wa, "1", "defluidization plateau dP A / W"));
+  results::Series s{
+      "u_mf_curve", {"U [m/s]", "dP up [Pa]", "dP down [Pa]", "Ergun [Pa]", "W/A [Pa]"}, {}};
   for (std::size_t k = 0; k < up.velocity.size(); ++k) {
     const double u = up.velocity[k];
-    const double dn = k < down.velocity.size() ? down.pressure_drop[down.velocity.size() - 1 - k]
-                                               : NAN;
-    s.rows.push_back({u, up.pressure_drop[k], dn,
-                      coupling::ergun_pressure_gradient(eps_settled, B::d, u, bed.bed_gas()) *
-                          (top - B::cell),
-                      wa});
+    const double dn =
+        k < down.velocity.size() ? down.pressure_drop[down.velocity.size() - 1 - k] : NAN;
+    s.rows.push_back(
+        {u, up.pressure_drop[k], dn,
+         coupling::ergun_pressure_gradient(eps_settled, B::d, u, bed.bed_gas()) * (top - B::cell),
+         wa});
   }
   r.series.push_back(std::move(s));
-  r.plots.push_back({"u_mf_curve",
-                     "Velocity ramp: bed pressure drop vs superficial velocity",
-                     "superficial velocity U [m/s]",
-                     "Delta P [Pa]",
-                     false,
-                     false,
-                     {{"u_mf_curve", "U [m/s]", "dP up [Pa]", "fluidization (up)", "linespoints"},
-                      {"u_mf_curve", "U [m/s]", "dP down [Pa]", "defluidization (down)",
-                       "linespoints"},
-                      {"u_mf_curve", "U [m/s]", "Ergun [Pa]", "Ergun, settled voidage", "lines"},
-                      {"u_mf_curve", "U [m/s]", "W/A [Pa]", "bed weight / area", "lines"}}});
+  r.plots.push_back(
+      {"u_mf_curve",
+       "Velocity ramp: bed pressure drop vs superficial velocity",
+       "superficial velocity U [m/s]",
+       "Delta P [Pa]",
+       false,
+       false,
+       {{"u_mf_curve", "U [m/s]", "dP up [Pa]", "fluidization (up)", "linespoints"},
+        {"u_mf_curve", "U [m/s]", "dP down [Pa]", "defluidization (down)", "linespoints"},
+        {"u_mf_curve", "U [m/s]", "Ergun [Pa]", "Ergun, settled voidage", "lines"},
+        {"u_mf_curve", "U [m/s]", "W/A [Pa]", "bed weight / area", "lines"}}});
   return r;
 }
 

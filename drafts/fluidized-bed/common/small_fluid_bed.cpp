@@ -27,7 +27,8 @@ double SmallFluidBed::wall_force_y(int w) const {
 
 double SmallFluidBed::all_walls_force_y() const {
   double s = 0;
-  for (std::size_t w = 0; w < dem->walls().walls.size(); ++w) s += wall_force_y(static_cast<int>(w));
+  for (std::size_t w = 0; w < dem->walls().walls.size(); ++w)
+    s += wall_force_y(static_cast<int>(w));
   return s;
 }
 
@@ -39,8 +40,8 @@ SmallFluidBed make_small_fluid_bed(const SmallFluidBedSpec& spec) {
   bed.spec = spec;
   bed.width = spec.nx * B::cell;
   const double height = spec.ny * B::cell;
-  GasColumn col{{spec.nx, spec.ny, 0.0, bed.width, 0.0, height}, 0.0, B::rho_g, B::mu,
-                false, nullptr, false};
+  GasColumn col{
+      {spec.nx, spec.ny, 0.0, bed.width, 0.0, height}, 0.0, B::rho_g, B::mu, false, nullptr, false};
   bed.gas.reset(new GasSetup(make_gas_column(col, 200, 1e-8, true)));  // in place (refs)
   // Loose jittered lattice above the plate (spacing 1.2 d), poured and settled.
   dem::ParticleStore store;
@@ -57,9 +58,8 @@ SmallFluidBed make_small_fluid_bed(const SmallFluidBedSpec& spec) {
   }
   if (y0 + (spec.particles / (per_x * per_z)) * a + B::d > height)
     throw InputError("small fluid bed: the particles do not fit below the lid (raise ny)");
-  std::vector<dem::Wall> walls = {
-      {"plate", Vec3(0, B::cell, 0), Vec3::UnitY(), Vec3::Zero()},
-      {"lid", Vec3(0, height - 1e-6, 0), -Vec3::UnitY(), Vec3::Zero()}};
+  std::vector<dem::Wall> walls = {{"plate", Vec3(0, B::cell, 0), Vec3::UnitY(), Vec3::Zero()},
+                                  {"lid", Vec3(0, height - 1e-6, 0), -Vec3::UnitY(), Vec3::Zero()}};
   if (!spec.periodic_x) {
     walls.push_back({"left", Vec3(0, 0, 0), Vec3::UnitX(), Vec3::Zero()});
     walls.push_back({"right", Vec3(bed.width, 0, 0), -Vec3::UnitX(), Vec3::Zero()});
@@ -69,9 +69,9 @@ SmallFluidBed make_small_fluid_bed(const SmallFluidBedSpec& spec) {
   box.min = Vec3(0, 0, 0);
   box.max = Vec3(bed.width, height, B::depth);
   box.periodic = {spec.periodic_x, false, true};
-  bed.dem = std::make_unique<dem::DemSystem>(make_dem(std::move(store), walls, 2000, spec.restitution,
-                                                      spec.friction, 2.5e-6,
-                                                      Vec3(0, -B::g, 0), box));
+  bed.dem =
+      std::make_unique<dem::DemSystem>(make_dem(std::move(store), walls, 2000, spec.restitution,
+                                                spec.friction, 2.5e-6, Vec3(0, -B::g, 0), box));
   coupling::CouplerSettings cs;
   cs.dem_substeps = 40;
   cs.law = coupling::DragLaw::kuwagi;

@@ -27,10 +27,10 @@ namespace fbvv::verification {
 
 struct SmallFluidBedSpec {
   int particles = 216;
-  int nx = 4;               ///< gas cells across (width = nx x 2 mm)
-  int ny = 12;              ///< gas cells up, the plenum row included
-  bool periodic_x = false;  ///< DEM periodic in x instead of side walls
-  double friction = 0.3;    ///< particle-particle and particle-wall Coulomb coefficient
+  int nx = 4;                ///< gas cells across (width = nx x 2 mm)
+  int ny = 12;               ///< gas cells up, the plenum row included
+  bool periodic_x = false;   ///< DEM periodic in x instead of side walls
+  double friction = 0.3;     ///< particle-particle and particle-wall Coulomb coefficient
   double restitution = 0.9;  ///< normal and tangential, all contacts
   double settle_time = 0.1;  ///< gas at rest [s]
   coupling::ParticlePressureForce pressure_force =
@@ -47,7 +47,7 @@ struct SmallFluidBed {
   std::unique_ptr<dem::DemSystem> dem;
   std::unique_ptr<coupling::CfdDemCoupler> coupler;
   std::unique_ptr<coupling::PressureDropProbe> probe;  ///< plenum row to the top row
-  double weight = 0;  ///< sum m g [N]
+  double weight = 0;                                   ///< sum m g [N]
   int plate_wall = 0;  ///< index of the distributor plate in the DEM walls
   double area() const { return width * depth; }
   coupling::BedGas bed_gas() const { return {mu, rho_g}; }

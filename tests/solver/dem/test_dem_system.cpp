@@ -79,8 +79,8 @@ TEST(DemSystem, ResultsDoNotDependOnThreadCount) {
     Random rng(11);
     for (int i = 0; i < 200; ++i)
       p.add(Vec3(rng.uniform(0.001, 0.019), rng.uniform(0.001, 0.019), rng.uniform(0.001, 0.019)),
-            Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)), Vec3::Zero(),
-            0.6e-3, 2500, false);
+            Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)), Vec3::Zero(), 0.6e-3,
+            2500, false);
     std::vector<Wall> walls;
     for (int k = 0; k < 3; ++k) {
       walls.push_back({"lo", Vec3::Zero(), Vec3::Unit(k), Vec3::Zero()});

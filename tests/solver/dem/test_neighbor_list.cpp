@@ -4,8 +4,8 @@
 
 #include <set>
 
-#include "solver/core/random.hpp"
 #include "solver/core/error.hpp"
+#include "solver/core/random.hpp"
 #include "solver/dem/neighbor_list.hpp"
 
 namespace fbvv::dem {
@@ -23,8 +23,8 @@ ParticleStore random_particles(std::size_t n, double box, int dim, std::uint64_t
 }
 
 std::set<std::pair<std::uint32_t, std::uint32_t>> brute_pairs(const ParticleStore& p,
-                                                                const PeriodicBox& box,
-                                                                double range_plus_skin) {
+                                                              const PeriodicBox& box,
+                                                              double range_plus_skin) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> out;
   for (std::uint32_t i = 0; i < p.size(); ++i)
     for (std::uint32_t j = i + 1; j < p.size(); ++j) {
@@ -35,7 +35,8 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> brute_pairs(const ParticleStor
   return out;
 }
 
-std::set<std::pair<std::uint32_t, std::uint32_t>> list_pairs(const NeighborList& nl, std::size_t n) {
+std::set<std::pair<std::uint32_t, std::uint32_t>> list_pairs(const NeighborList& nl,
+                                                             std::size_t n) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> out;
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = nl.row_begin(i); k < nl.row_begin(i + 1); ++k) {

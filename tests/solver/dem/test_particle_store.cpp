@@ -28,7 +28,8 @@ TEST(ParticleStore, FixedParticlesHaveNoInverseMassOrVelocity) {
 
 TEST(ParticleStore, PermuteReordersEveryArrayConsistently) {
   ParticleStore p;
-  for (int i = 0; i < 4; ++i) p.add(Vec3(i, 0, 0), Vec3(0, i, 0), Vec3::Zero(), 1e-3 * (i + 1), 1000, false);
+  for (int i = 0; i < 4; ++i)
+    p.add(Vec3(i, 0, 0), Vec3(0, i, 0), Vec3::Zero(), 1e-3 * (i + 1), 1000, false);
   p.permute({2, 0, 3, 1});
   EXPECT_EQ(p.id[0], 2u);
   EXPECT_EQ(p.position[0].x(), 2.0);

@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "solver/io/case_file.hpp"
 #include "results/results.hpp"
+#include "solver/io/case_file.hpp"
 #include "tests/solver/io/case_text.hpp"
 
 namespace fbvv::io {
