@@ -30,28 +30,30 @@ if(FBVV_SANITIZE)
 endif()
 
 # Provenance: the commit and the flags are baked into the binary so every result
-# file says which code produced it.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE FBVV_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE FBVV_GIT_DIRTY OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT FBVV_GIT_COMMIT)
-  set(FBVV_GIT_COMMIT "unknown")
-elseif(FBVV_GIT_DIRTY)
-  set(FBVV_GIT_COMMIT "${FBVV_GIT_COMMIT}-dirty")
-endif()
+# file says which code produced it. The header is regenerated at every build.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(FBVV_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
 if(FBVV_SANITIZE)
   string(APPEND FBVV_CXX_FLAGS " -fsanitize=address,undefined")
 endif()
-configure_file(cmake/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/fbvv/build_info.hpp @ONLY)
+set(FBVV_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/fbvv/build_info.hpp)
+set(_build_info_args
+    -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DTEMPLATE=${CMAKE_SOURCE_DIR}/cmake/build_info.hpp.in
+    -DOUTPUT=${FBVV_BUILD_INFO} -DCMAKE_CXX_COMPILER_ID=${CMAKE_CXX_COMPILER_ID}
+    -DCMAKE_CXX_COMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION} "-DFBVV_CXX_FLAGS=${FBVV_CXX_FLAGS}"
+    -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DPROJECT_VERSION=${PROJECT_VERSION})
+execute_process(COMMAND ${CMAKE_COMMAND} ${_build_info_args} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake)
+add_custom_target(fbvv_build_info ALL
+                  COMMAND ${CMAKE_COMMAND} ${_build_info_args} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+                  BYPRODUCTS ${FBVV_BUILD_INFO}
+                  COMMENT "Stamping the build with the current commit")
 
 include(cmake/modules.cmake)
 
 # Results schema: read and written by the solver, the report and the gate. It depends
 # on nothing of the solver, so a report or a gate can run on anyone's results.
 fbvv_library(results DIR results DEPS nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto)
+add_dependencies(fbvv_results fbvv_build_info)
 
 # The solver, one library per module (layering is enforced by the link graph).
 fbvv_library(core     DIR solver/core     DEPS Eigen3::Eigen fmt::fmt)
@@ -77,6 +79,7 @@ target_include_directories(fbvv_verification PUBLIC ${CMAKE_SOURCE_DIR})
 
 file(GLOB FBVV_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(fbvv ${FBVV_APP_SOURCES})
+add_dependencies(fbvv fbvv_build_info)
 target_link_libraries(fbvv PRIVATE fbvv_verification fbvv_sim fbvv_bench fbvv_report CLI11::CLI11 fmt::fmt)
 
 enable_testing()
