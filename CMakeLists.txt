@@ -77,10 +77,18 @@ add_library(fbvv_verification OBJECT ${FBVV_VERIFICATION_SOURCES})
 target_link_libraries(fbvv_verification PUBLIC fbvv_sim fbvv_results GSL::gsl SUNDIALS::cvode SUNDIALS::nvecserial)
 target_include_directories(fbvv_verification PUBLIC ${CMAKE_SOURCE_DIR})
 
+# Validation campaigns: the runner and one analysis per campaign (validation/<name>/),
+# registered with FBVV_VALIDATION_CAMPAIGN; an OBJECT library for the same reason.
+file(GLOB_RECURSE FBVV_VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/validation/*.cpp)
+add_library(fbvv_validation OBJECT ${FBVV_VALIDATION_SOURCES})
+target_link_libraries(fbvv_validation PUBLIC fbvv_sim fbvv_results fbvv_analysis GSL::gsl)
+target_include_directories(fbvv_validation PUBLIC ${CMAKE_SOURCE_DIR})
+
 file(GLOB FBVV_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(fbvv ${FBVV_APP_SOURCES})
 add_dependencies(fbvv fbvv_build_info)
-target_link_libraries(fbvv PRIVATE fbvv_verification fbvv_sim fbvv_bench fbvv_report CLI11::CLI11 fmt::fmt)
+target_link_libraries(fbvv PRIVATE fbvv_verification fbvv_validation fbvv_sim fbvv_bench fbvv_report CLI11::CLI11 fmt::fmt)
+target_compile_definitions(fbvv PRIVATE FBVV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 enable_testing()
 include(cmake/tests.cmake)

@@ -27,21 +27,6 @@ bool selected(const std::string& id, const std::vector<std::string>& patterns) {
   return false;
 }
 
-std::string format_value(double v) {
-  return std::isfinite(v) ? fmt::format("{:.6g}", v) : fmt::format("{}", v);
-}
-
-void print_case(const results::CaseResult& r) {
-  fmt::print("== {} — {}: {} ({:.2f} s)\n", r.case_id, r.title, results::to_string(r.verdict()),
-             r.wall_time_s);
-  for (const auto& m : r.metrics) {
-    const std::string ref = m.reference ? format_value(*m.reference) : "-";
-    fmt::print("   {:<5} {:<42} {:>13} {:<6} ref {:>13} tol {}\n", results::to_string(m.verdict()),
-               m.name, format_value(m.value), m.unit, ref,
-               m.comparison == results::Comparison::info ? "-" : format_value(m.allowed()));
-  }
-}
-
 int run_verify(const VerifyOptions& o) {
   const auto& cases = verification::all_cases();
   if (o.list) {
@@ -85,7 +70,7 @@ int run_verify(const VerifyOptions& o) {
     r.provenance =
         results::current_provenance(results::sha256_hex(c->id + "@" + build_info::git_commit), 1);
     results::write_case_result(r, dir);
-    print_case(r);
+    print_case_result(r);
     if (r.verdict() == results::Verdict::fail) ++failed;
   }
   fmt::print("\nverification: {} of {} cases passed; results in {}\n", chosen.size() - failed,

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "results/results.hpp"
+
 namespace fbvv::app {
 
 inline constexpr int exit_ok = 0;
@@ -20,5 +22,9 @@ CommandBody register_verify(CLI::App& app);
 CommandBody register_report(CLI::App& app);
 CommandBody register_gate(CLI::App& app);
 CommandBody register_bench(CLI::App& app);
+CommandBody register_validate(CLI::App& app);
+
+/// Prints a case result's verdict and metric table (value, unit, reference, tolerance).
+void print_case_result(const results::CaseResult& r);
 
 }  // namespace fbvv::app

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   };
   add(register_run);
   add(register_verify);
+  add(register_validate);
   add(register_report);
   add(register_gate);
   add(register_bench);

@@ -117,7 +117,8 @@ std::vector<BenchCase> all_bench_cases() {
                        (tiles > 1 ? " (" + std::to_string(tiles) + "x" + std::to_string(tiles) +
                                         " tiling of the settled 7000-shot cell)"
                                   : std::string()),
-                   [tiles] { return bed_3d(tiles); }, 30000, tiles == 4 ? 2000 : 5000, tiles});
+                   [tiles] { return bed_3d(tiles); }, 30000,
+                   std::size_t{tiles == 4 ? 2000u : 5000u}, tiles});
   for (auto& b : out) {
     auto make = b.make_config;
     b.make_config = [make] {

@@ -6,6 +6,8 @@
 # LIGGGHTS runs "2 threads" as 2 MPI ranks (mpirun) when OpenMPI is installed.
 #
 # Usage: bench/compare-liggghts.sh [--cases 'settled-2d agitated-2d'] [--threads '1 2'] [--steps N]
+# Environment: FBVV (the fbvv binary, default build/release/fbvv), WORK (scratch
+# directory, default out/liggghts).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cases="settled-2d agitated-2d hertz-2d settled-3d-7k"
@@ -16,14 +18,14 @@ while (($#)); do
     --cases) cases="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
     --steps) steps="$2"; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "compare-liggghts: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 command -v liggghts >/dev/null || { echo "compare-liggghts: liggghts is not installed (apt-get install liggghts)" >&2; exit 2; }
-fbvv="$root/build/release/fbvv"
+fbvv="${FBVV:-$root/build/release/fbvv}"
 [ -x "$fbvv" ] || { echo "compare-liggghts: build fbvv first (cmake --preset release && cmake --build --preset release)" >&2; exit 2; }
-work="$root/out/liggghts"
+work="${WORK:-$root/out/liggghts}"
 mkdir -p "$work"
 deck_for() {
   case "$1" in

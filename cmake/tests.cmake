@@ -8,7 +8,7 @@ if(FBVV_BUILD_TESTS)
       results:results
       solver/core:core solver/io:io solver/contact:contact solver/dem:dem
       solver/analysis:analysis solver/fluid:fluid solver/coupling:coupling solver/sim:sim
-      reports:report app:app)
+      reports:report app:app validation:validation)
   foreach(pair IN LISTS FBVV_TEST_MODULES)
     string(REPLACE ":" ";" parts ${pair})
     list(GET parts 0 dir)
@@ -39,4 +39,18 @@ foreach(src IN LISTS FBVV_VERIFICATION_CASES)
   add_test(NAME verification.${case_id}
            COMMAND fbvv verify --only ${case_id} -o ${CMAKE_BINARY_DIR}/results/verification)
   set_tests_properties(verification.${case_id} PROPERTIES LABELS verification TIMEOUT 300)
+endforeach()
+
+# Validation campaigns: the smoke tier of each, labelled `validation`, run and gated
+# against its committed baseline (the standard and full tiers are run by hand:
+# docs/validation.md).
+file(GLOB FBVV_CAMPAIGN_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/validation/*/campaign.toml)
+foreach(file IN LISTS FBVV_CAMPAIGN_FILES)
+  get_filename_component(dir ${file} DIRECTORY)
+  get_filename_component(name ${dir} NAME)
+  set(_out ${CMAKE_BINARY_DIR}/results/validation)
+  add_test(NAME validation.${name}.smoke
+           COMMAND sh -c "\"$0\" validate ${name} --tier smoke --rerun -q -o ${_out} && \"$0\" gate --baseline ${CMAKE_SOURCE_DIR}/validation/baselines/${name}-smoke.json --acceptance ${dir}/acceptance.toml -i ${_out}/${name}/smoke/campaign"
+                   $<TARGET_FILE:fbvv>)
+  set_tests_properties(validation.${name}.smoke PROPERTIES LABELS validation TIMEOUT 900)
 endforeach()

@@ -74,13 +74,30 @@ std::string gnuplot_script(const PlotScript& p) {
         "set style line {} linecolor rgb '{}' linewidth 2 pointtype {} "
         "pointsize 0.9\n",
         i + 1, palette[i], point_types[i]);
+  // Particle snapshots (style circles): equal axes; colour from the group label through
+  // the palette's line types (label < 0: grey).
+  bool circles = false;
+  for (const auto& l : p.lines) circles = circles || l.style == "circles";
+  if (circles) {
+    s += "set size ratio -1\nset xtics rotate by -45\nset format x '%.3g'\nset format y '%.3g'\n";
+    for (int i = 0; i < palette_size; ++i)
+      s += fmt::format("set linetype {} linecolor rgb '{}'\n", 20 + i, palette[i]);
+    s += "set linetype 19 linecolor rgb '#b0b0b0'\n";
+  }
   s += "plot ";
   for (std::size_t i = 0; i < p.lines.size(); ++i) {
     const auto& l = p.lines[i];
+    if (i) s += ", \\\n     ";
+    if (l.style == "circles") {
+      s += fmt::format(
+          "{} using 1:2:3:($4 < 0 ? 19 : 20 + int($4) % {}) with circles linecolor variable "
+          "fill solid 0.85 noborder title {}",
+          gnuplot_string(l.data_file.string()), palette_size, gnuplot_string(l.title));
+      continue;
+    }
     const std::string style = l.style == "points"        ? "points"
                               : l.style == "linespoints" ? "linespoints"
                                                          : "lines";
-    if (i) s += ", \\\n     ";
     s += fmt::format("{} using 1:2 with {} linestyle {} title {}",
                      gnuplot_string(l.data_file.string()), style,
                      static_cast<int>(i % palette_size) + 1, gnuplot_string(l.title));

@@ -20,6 +20,9 @@ std::size_t write_line_data(const results::Series& s, const results::PlotLine& l
                             bool logy, const std::filesystem::path& file) {
   const std::size_t ix = column_index(s, line.x);
   const std::size_t iy = column_index(s, line.y);
+  const bool circles = line.style == "circles";
+  const std::size_t ir = circles ? column_index(s, line.radius) : 0;
+  const std::size_t ic = circles ? column_index(s, line.color) : 0;
   std::string text;
   text.reserve(s.rows.size() * 48);
   std::size_t drawable = 0;
@@ -38,6 +41,12 @@ std::size_t write_line_data(const results::Series& s, const results::PlotLine& l
     append(x);
     text += ' ';
     append(y);
+    if (circles) {
+      text += ' ';
+      append(row[ir]);
+      text += ' ';
+      append(row[ic]);
+    }
     text += '\n';
     if (std::isfinite(x) && std::isfinite(y) && (!logx || x > 0) && (!logy || y > 0)) ++drawable;
   }

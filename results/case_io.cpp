@@ -81,6 +81,8 @@ Json to_json(const CaseResult& r) {
       jl["y"] = l.y;
       jl["title"] = l.title;
       jl["style"] = l.style;
+      if (!l.radius.empty()) jl["radius"] = l.radius;
+      if (!l.color.empty()) jl["color"] = l.color;
       jp["lines"].push_back(std::move(jl));
     }
     j["plots"].push_back(std::move(jp));
@@ -331,13 +333,15 @@ CaseResult read_case_result(const fs::path& dir) {
       const std::string lkey = key + ".lines[" + std::to_string(l) + "]";
       const Json& jl = lines[l];
       if (!jl.is_object()) rd.fail(lkey, "expected an object, got " + StrictReader::kind(jl));
-      rd.only_keys(jl, lkey, {"series", "x", "y", "title", "style"});
+      rd.only_keys(jl, lkey, {"series", "x", "y", "title", "style", "radius", "color"});
       PlotLine line;
       line.series = rd.string(jl, lkey, "series");
       line.x = rd.string(jl, lkey, "x");
       line.y = rd.string(jl, lkey, "y");
       line.title = rd.string(jl, lkey, "title");
       line.style = rd.string(jl, lkey, "style");
+      if (jl.contains("radius")) line.radius = rd.string(jl, lkey, "radius");
+      if (jl.contains("color")) line.color = rd.string(jl, lkey, "color");
       plot.lines.push_back(std::move(line));
     }
     r.plots.push_back(std::move(plot));

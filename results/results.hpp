@@ -50,7 +50,11 @@ struct PlotLine {
   std::string x;                ///< column name
   std::string y;                ///< column name
   std::string title;            ///< legend entry
-  std::string style = "lines";  ///< "lines" | "points" | "linespoints"
+  std::string style = "lines";  ///< "lines" | "points" | "linespoints" | "circles"
+  /// "circles" only (particle snapshots): the radius column (axis units) and an integer
+  /// colour column (a group label, < 0 = none, drawn grey).
+  std::string radius = {};
+  std::string color = {};
 };
 
 /// A figure the report renders with gnuplot (PNG and SVG).

@@ -112,9 +112,21 @@ void validate_case_result(const CaseResult& r, const std::string& where) {
       if (!has_column(line.y))
         violation(where, lkey + ".y",
                   "series '" + line.series + "' has no column '" + line.y + "'");
-      if (line.style != "lines" && line.style != "points" && line.style != "linespoints")
-        violation(where, lkey + ".style",
-                  "unknown style '" + line.style + "' (allowed: lines, points, linespoints)");
+      if (line.style != "lines" && line.style != "points" && line.style != "linespoints" &&
+          line.style != "circles")
+        violation(
+            where, lkey + ".style",
+            "unknown style '" + line.style + "' (allowed: lines, points, linespoints, circles)");
+      if (line.style == "circles") {
+        if (!has_column(line.radius))
+          violation(where, lkey + ".radius",
+                    "circles need a radius column of series '" + line.series + "'");
+        if (!has_column(line.color))
+          violation(where, lkey + ".color",
+                    "circles need a colour column of series '" + line.series + "'");
+      } else if (!line.radius.empty() || !line.color.empty()) {
+        violation(where, lkey + ".radius", "radius and color are for style 'circles' only");
+      }
     }
   }
 }

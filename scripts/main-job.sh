@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds (Release), runs every verification
-# case, renders the report from the results and prints where it is.
+# case, the bubbling-bed example and the campaigns' smoke tiers, renders the report from the results and prints where it is.
 # Exit code: that of `fbvv verify` (0 all checks passed, 1 some failed) unless the
 # build or the report itself failed.
 set -euo pipefail
@@ -14,6 +14,15 @@ rm -rf "$out/results/verification"
 set +e
 "$fbvv" verify -o "$out/results/verification"
 verify_rc=$?
+set -e
+# The bubbling-bed example (Kuwagi's column, no sintering): its Delta P(t) in the report.
+"$fbvv" run examples/kuwagi_bubbling_2d.toml -o "$out/results/run/kuwagi-bubbling-2d"
+# The smoke tier of every validation campaign (resumes: complete cases are skipped).
+set +e
+for c in validation/*/campaign.toml; do
+  name=$(basename "$(dirname "$c")")
+  "$fbvv" validate "$name" --tier smoke -o "$out/results/validation" || verify_rc=1
+done
 set -e
 "$fbvv" report -i "$out/results" -o "$out/report" --title "fbvv verification report"
 echo

@@ -10,17 +10,20 @@ namespace fbvv::coupling {
 
 PressureDropProbe::PressureDropProbe(const fluid::StaggeredGrid& grid, double y_low, double y_high)
     : grid_(&grid), y_low_(y_low), y_high_(y_high) {
-  const double lo = grid.y_center(0), hi = grid.y_center(grid.ny() - 1);
+  const double lo = grid.y_face_position(0), hi = grid.y_face_position(grid.ny());
+  if (grid.ny() < 2) throw InputError("pressure-drop probe: the grid needs at least two cell rows");
   if (!(y_low < y_high) || y_low < lo - 1e-12 || y_high > hi + 1e-12)
-    throw InputError("pressure-drop probe: need y_low < y_high within the cell-centre rows [" +
+    throw InputError("pressure-drop probe: need y_low < y_high within the column [" +
                      std::to_string(lo) + ", " + std::to_string(hi) + "] m");
 }
 
 double PressureDropProbe::pressure_at(const fluid::StaggeredGrid& g,
                                       const fluid::GeometryMask& mask, const Eigen::VectorXd& p,
                                       double y) {
-  const double s = std::clamp((y - g.y_center(0)) / g.dy(), 0.0, double(g.ny() - 1));
-  const int j0 = std::min(static_cast<int>(std::floor(s)), std::max(g.ny() - 2, 0));
+  // Row coordinate: 0 at the first cell centre; [-0.5, 0) and (ny - 1, ny - 0.5] are the
+  // boundary half cells, where t < 0 or t > 1 extrapolates from the outermost two rows.
+  const double s = std::clamp((y - g.y_center(0)) / g.dy(), -0.5, g.ny() - 0.5);
+  const int j0 = std::clamp(static_cast<int>(std::floor(s)), 0, std::max(g.ny() - 2, 0));
   const int j1 = std::min(j0 + 1, g.ny() - 1);
   const double t = s - j0;
   auto row = [&](int j) {

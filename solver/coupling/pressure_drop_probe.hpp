@@ -2,7 +2,10 @@
 // gas column [Pa]. At each height the pressure is interpolated linearly in y between
 // the cell-centre rows and averaged over the row with the open cell volumes (cut cells
 // count by their fluid fraction), like a wall tap would see a laterally uniform
-// pressure. Heights must lie between the first and the last cell-centre rows.
+// pressure. Heights lie within the column; in the half cell next to the bottom or the
+// top boundary the pressure is extrapolated linearly from the two outermost rows, so a
+// probe can sit on a distributor that is the inlet face itself (the solver has no
+// pressure node there; second order for a smooth pressure, as the interior).
 #pragma once
 #include <Eigen/Core>
 
@@ -12,7 +15,8 @@ namespace fbvv::coupling {
 
 class PressureDropProbe {
  public:
-  /// Throws fbvv::InputError unless y_low < y_high, both within the cell-centre rows.
+  /// Throws fbvv::InputError unless y_low < y_high, both within [y_min, y_max] of the
+  /// grid.
   PressureDropProbe(const fluid::StaggeredGrid& grid, double y_low, double y_high);
 
   double y_low() const { return y_low_; }

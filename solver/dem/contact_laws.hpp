@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "solver/contact/hertz_mindlin.hpp"
+#include "solver/contact/jkr_dem.hpp"
 #include "solver/contact/linear_spring_dashpot.hpp"
 #include "solver/contact/sintering_linear.hpp"
 
@@ -22,8 +23,12 @@ struct LawPair {
 /// Its pairs interact at negative overlap (vdW up to h_max, bonded necks).
 using SinteringLaws = LawPair<contact::SinteringLinear>;
 
+/// JKR adhesive contacts (Hertz–Mindlin damping and friction): its formed contacts
+/// persist at negative overlap down to delta_c (JkrState in PairState).
+using JkrLaws = LawPair<contact::JkrDem>;
+
 using ContactLaws = std::variant<LawPair<contact::LinearSpringDashpot>,
-                                 LawPair<contact::HertzMindlin>, SinteringLaws>;
+                                 LawPair<contact::HertzMindlin>, SinteringLaws, JkrLaws>;
 
 template <>
 inline double LawPair<contact::LinearSpringDashpot>::elastic_energy(
@@ -50,6 +55,16 @@ inline double LawPair<contact::SinteringLinear>::elastic_energy(const contact::C
   const auto& p = (is_wall ? wall : particle).spring_params();
   return 0.5 * p.normal_stiffness * g.overlap * g.overlap +
          0.5 * p.tangential_stiffness * s.squaredNorm();
+}
+
+/// Elastic + surface energy of a formed JKR contact (negative where adhesion dominates,
+/// 0 for separated surfaces; see jkr_dem.hpp) and the tangential spring's energy.
+template <>
+inline double LawPair<contact::JkrDem>::elastic_energy(const contact::ContactGeometry& g,
+                                                       const Vec3& s, bool is_wall) const {
+  const auto& law = is_wall ? wall : particle;
+  return law.potential(g.overlap, g.reduced_radius) +
+         0.5 * law.tangential_stiffness(g.overlap, g.reduced_radius) * s.squaredNorm();
 }
 
 }  // namespace fbvv::dem

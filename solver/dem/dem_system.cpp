@@ -21,28 +21,47 @@ DemSystem::DemSystem(ParticleStore particles, std::vector<Wall> walls, ContactLa
   }
   list_settings_.skin = settings_.skin;
   list_settings_.dimension = settings_.dimension;
-  // Laws acting at negative overlap (vdW up to h_max) widen the neighbour search.
+  // Laws acting at negative overlap (vdW up to h_max) widen the neighbour search. JKR
+  // contacts form on touching (range 0); formed ones at negative overlap are kept in
+  // the list by PairState::active().
   list_settings_.interaction_range = std::visit(
       [](const auto& laws) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(laws)>, SinteringLaws>)
+        using L = std::decay_t<decltype(laws)>;
+        if constexpr (std::is_same_v<L, SinteringLaws> || std::is_same_v<L, JkrLaws>)
           return laws.particle.range();
         else
           return 0.0;
       },
       laws_);
+  wall_range_ = std::visit(
+      [](const auto& laws) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(laws)>, SinteringLaws>)
+          return laws.wall.range();
+        else
+          return 0.0;
+      },
+      laws_);
   if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
-  if (settings_.dimension == 2)
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
-      particles_.velocity[i].z() = 0;
-      particles_.angular_velocity[i].x() = particles_.angular_velocity[i].y() = 0;
-    }
+  freeze_out_of_plane();
   compute_forces(0.0);  // forces, contacts and diagnostics are valid from t = 0
+}
+
+void DemSystem::freeze_out_of_plane() {
+  if (settings_.dimension != 2) return;
+  auto& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.velocity[i].z() = p.velocity_predicted[i].z() = 0;
+    p.angular_velocity[i].x() = p.angular_velocity[i].y() = 0;
+    p.angular_velocity_predicted[i].x() = p.angular_velocity_predicted[i].y() = 0;
+  }
 }
 
 void DemSystem::invalidate() {
   neighbors_.clear();
   max_displacement2_ = INFINITY;
   walls_.resize_history(particles_.size());
+  wall_force_.assign(walls_.walls.size() * particles_.size(), PairForce{});
+  freeze_out_of_plane();
   compute_forces(0.0);
 }
 
@@ -54,6 +73,28 @@ void DemSystem::ensure_neighbors() {
     pair_force_.assign(neighbors_.pair_count(), PairForce{});
     displacement_.assign(particles_.size(), Vec3::Zero());
     max_displacement2_ = 0;
+    build_wall_candidates();
+  }
+}
+
+void DemSystem::build_wall_candidates() {
+  // Until the next build no particle moves more than skin/2, so one farther than
+  // R + range + skin from a fixed wall cannot reach it; pairs with active history
+  // (a bonded neck holds at any separation) stay. A wall moving along its normal
+  // lists every particle.
+  const auto& p = particles_;
+  const std::size_t n = p.size();
+  wall_candidates_.resize(walls_.walls.size());
+  for (std::size_t w = 0; w < walls_.walls.size(); ++w) {
+    const Wall& wall = walls_.walls[w];
+    std::vector<std::uint32_t>& list = wall_candidates_[w];
+    list.clear();
+    const bool moves = wall.velocity.dot(wall.normal) != 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double reach = p.radius[i] + wall_range_ + settings_.skin;
+      if (moves || wall.distance(p.position[i], time_) < reach || walls_.state[w * n + i].active())
+        list.push_back(static_cast<std::uint32_t>(i));
+    }
   }
 }
 
@@ -100,6 +141,7 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
   const PeriodicBox& box = settings_.box;
   const std::ptrdiff_t parallel_min = settings_.parallel_threshold;
   constexpr bool kSintering = std::is_same_v<Law, contact::SinteringLinear>;
+  constexpr bool kJkr = std::is_same_v<Law, contact::JkrDem>;
 
   // 1. Pair forces, one list entry at a time: each entry and its history belong to
   //    exactly one iteration, so this loop has no write conflicts.
@@ -128,6 +170,31 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
       out.n_cross_ft = g.normal.cross(f.contact.tangential_force);
       out.overlap = g.overlap;
       out.normal_force = f.contact.normal_force;
+    } else if constexpr (kJkr) {
+      // Touching, or a formed JKR contact stretched no further than delta_c.
+      if (dist2 >= rsum * rsum && !state.jkr.in_contact) {
+        if (state.active()) {
+          state.reset();
+          out = PairForce{};
+        }
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      const double r_star = p.radius[i] * p.radius[j] / rsum;
+      if (!laws.particle.acts(rsum - dist, r_star, state.jkr)) {  // the contact just broke
+        state.reset();
+        out = PairForce{};
+        continue;
+      }
+      contact::ContactGeometry g = pair_geometry(i, j, d, dist);
+      g.first_step = !state.jkr.in_contact;
+      const contact::ContactForce f =
+          laws.particle.evaluate(g, state.tangential_spring, state.jkr, dt);
+      state.in_contact = g.overlap > 0.0;
+      out.force = f.force;
+      out.n_cross_ft = g.normal.cross(f.tangential_force);
+      out.overlap = g.overlap;
+      out.normal_force = f.normal_force;
     } else {
       if (dist2 >= rsum * rsum) {
         if (state.in_contact) {  // the contact just ended
@@ -149,33 +216,50 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
   }
 
   // 2. Gather per particle in a fixed order (row entries, then transposed entries),
-  //    walls, gravity and external forces: deterministic for any thread count.
-  const double time_next = time_;
-  const std::size_t n_walls = walls_.walls.size();
+  //    gravity and external forces: deterministic for any thread count.
   const bool two_d = settings_.dimension == 2;
-#pragma omp parallel for schedule(static) if (n > parallel_min)
+#pragma omp parallel for schedule(static) if (static_cast <std::ptrdiff_t>(n) > parallel_min)
   for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
     const std::size_t i = ii;
     Vec3 f = p.mass[i] * settings_.gravity + p.external_force[i];
     Vec3 t = Vec3::Zero();
+    const double r = p.radius[i];
     for (std::uint32_t k = neighbors_.row_begin(i); k < neighbors_.row_begin(i + 1); ++k) {
       const PairForce& pf = pair_force_[k];
       if (pf.overlap == 0) continue;
       f += pf.force;
-      t += (p.radius[i] - arm_shift * pf.overlap) * pf.n_cross_ft;
+      t += (r - arm_shift * pf.overlap) * pf.n_cross_ft;
     }
     for (std::uint32_t q = neighbors_.transposed_begin(i); q < neighbors_.transposed_begin(i + 1);
          ++q) {
       const PairForce& pf = pair_force_[neighbors_.transposed_entry(q)];
       if (pf.overlap == 0) continue;
       f -= pf.force;  // Newton's third law; the torque has the same sign (see header)
-      t += (p.radius[i] - arm_shift * pf.overlap) * pf.n_cross_ft;
+      t += (r - arm_shift * pf.overlap) * pf.n_cross_ft;
     }
-    for (std::size_t w = 0; w < n_walls; ++w) {
-      const Wall& wall = walls_.walls[w];
+    if (two_d) {
+      f.z() = 0;
+      t.x() = t.y() = 0;
+    }
+    p.force[i] = f;
+    p.torque[i] = t;
+  }
+
+  // 3. Walls, one after the other, each over its candidate particles (the only ones
+  //    that can touch it until the next neighbour build); a particle appears once per
+  //    wall, so the additions keep the order pairs, wall 0, wall 1, ...
+  const double time_next = time_;
+  for (std::size_t w = 0; w < walls_.walls.size(); ++w) {
+    const Wall& wall = walls_.walls[w];
+    const std::vector<std::uint32_t>& candidates = wall_candidates_[w];
+    const auto n_candidates = static_cast<std::ptrdiff_t>(candidates.size());
+#pragma omp parallel for schedule(static) if (n_candidates > parallel_min)
+    for (std::ptrdiff_t c = 0; c < n_candidates; ++c) {
+      const std::size_t i = candidates[c];
       PairState& state = walls_.state[w * n + i];
       PairForce& out = wall_force_[w * n + i];
       const double distance = wall.distance(p.position[i], time_next);
+      double overlap = 0;
       if constexpr (kSintering) {
         if (!laws.wall.acts(distance - p.radius[i], state.neck)) {
           if (state.active()) state.reset();
@@ -188,10 +272,25 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
         state.in_contact = g.overlap > 0.0;
         out.force = cf.contact.force;
         out.n_cross_ft = g.normal.cross(cf.contact.tangential_force);
-        out.overlap = g.overlap;
+        out.overlap = overlap = g.overlap;
         out.normal_force = cf.contact.normal_force;
-        f += out.force;
-        t += (p.radius[i] - arm_shift * g.overlap) * out.n_cross_ft;
+      } else if constexpr (kJkr) {
+        if (!laws.wall.acts(p.radius[i] - distance, p.radius[i], state.jkr)) {
+          if (state.active()) {
+            state.reset();
+            out = PairForce{};
+          }
+          continue;
+        }
+        contact::ContactGeometry g = wall_geometry(i, wall, distance);
+        g.first_step = !state.jkr.in_contact;
+        const contact::ContactForce cf =
+            laws.wall.evaluate(g, state.tangential_spring, state.jkr, dt);
+        state.in_contact = g.overlap > 0.0;
+        out.force = cf.force;
+        out.n_cross_ft = g.normal.cross(cf.tangential_force);
+        out.overlap = overlap = g.overlap;
+        out.normal_force = cf.normal_force;
       } else {
         if (distance >= p.radius[i]) {
           if (state.in_contact) {  // the contact just ended
@@ -206,18 +305,18 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
         state.in_contact = true;
         out.force = cf.force;
         out.n_cross_ft = g.normal.cross(cf.tangential_force);
-        out.overlap = g.overlap;
+        out.overlap = overlap = g.overlap;
         out.normal_force = cf.normal_force;
-        f += cf.force;
-        t += (p.radius[i] - arm_shift * g.overlap) * out.n_cross_ft;
+      }
+      Vec3& f = p.force[i];
+      Vec3& t = p.torque[i];
+      f += out.force;
+      t += (p.radius[i] - arm_shift * overlap) * out.n_cross_ft;
+      if (two_d) {
+        f.z() = 0;
+        t.x() = t.y() = 0;
       }
     }
-    if (two_d) {
-      f.z() = 0;
-      t.x() = t.y() = 0;
-    }
-    p.force[i] = f;
-    p.torque[i] = t;
   }
 }
 
@@ -227,42 +326,74 @@ void DemSystem::compute_forces(double spring_dt) {
   std::visit([this, spring_dt](const auto& laws) { compute_forces(laws, spring_dt); }, laws_);
 }
 
-void DemSystem::step() {
-  auto& p = particles_;
-  const std::size_t n = p.size();
-  const double dt = settings_.time_step;
-  const double h = 0.5 * dt;
-  const std::ptrdiff_t parallel_min = settings_.parallel_threshold;
+// Velocity-Verlet pieces, per dimension. In 2D only x and y translate and only z
+// rotates (the force gather zeroes the other components, the constructor and
+// invalidate() the velocities), so the loops skip the frozen components.
+namespace {
+template <int kDim>
+constexpr int kFirstRotating = kDim == 2 ? 2 : 0;  // rotating components: [this, 3)
+}  // namespace
 
-  // Kick (half) and drift; predicted velocities for the dashpots at t_{n+1}; the
-  // largest displacement since the last neighbour build (a max: order-independent).
+template <int kDim>
+double DemSystem::kick_drift(double h, double dt) {
+  auto& p = particles_;
+  const auto n = static_cast<std::ptrdiff_t>(p.size());
   const bool periodic = settings_.box.any_periodic();
   double max_d2 = max_displacement2_;
-#pragma omp parallel for schedule(static) if (n > parallel_min) reduction(max : max_d2)
-  for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
-    const std::size_t i = ii;
-    const Vec3 dv = h * p.inverse_mass[i] * p.force[i];
-    const Vec3 dw = h * p.inverse_inertia[i] * p.torque[i];
-    p.velocity[i] += dv;
-    p.angular_velocity[i] += dw;
-    const Vec3 dx = dt * p.velocity[i];
-    p.position[i] += dx;
-    if (periodic) settings_.box.wrap(p.position[i]);
-    displacement_[i] += dx;
-    max_d2 = std::max(max_d2, displacement_[i].squaredNorm());
-    p.velocity_predicted[i] = p.velocity[i] + dv;
-    p.angular_velocity_predicted[i] = p.angular_velocity[i] + dw;
+#pragma omp parallel for schedule(static) if (n > settings_.parallel_threshold) \
+    reduction(max                                                               \
+              : max_d2)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double a = h * p.inverse_mass[i];
+    const double b = h * p.inverse_inertia[i];
+    const Vec3& f = p.force[i];
+    const Vec3& t = p.torque[i];
+    Vec3& v = p.velocity[i];
+    Vec3& x = p.position[i];
+    Vec3& moved = displacement_[i];
+    for (int k = 0; k < kDim; ++k) {
+      const double dv = a * f[k];
+      v[k] += dv;
+      const double dx = dt * v[k];
+      x[k] += dx;
+      moved[k] += dx;
+      p.velocity_predicted[i][k] = v[k] + dv;
+    }
+    for (int k = kFirstRotating<kDim>; k < 3; ++k) {
+      const double dw = b * t[k];
+      p.angular_velocity[i][k] += dw;
+      p.angular_velocity_predicted[i][k] = p.angular_velocity[i][k] + dw;
+    }
+    if (periodic) settings_.box.wrap(x);
+    max_d2 = std::max(max_d2, moved.squaredNorm());
   }
-  max_displacement2_ = max_d2;
+  return max_d2;
+}
+
+template <int kDim>
+void DemSystem::kick(double h) {
+  auto& p = particles_;
+  const auto n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static) if (n > settings_.parallel_threshold)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double a = h * p.inverse_mass[i];
+    const double b = h * p.inverse_inertia[i];
+    for (int k = 0; k < kDim; ++k) p.velocity[i][k] += a * p.force[i][k];
+    for (int k = kFirstRotating<kDim>; k < 3; ++k) p.angular_velocity[i][k] += b * p.torque[i][k];
+  }
+}
+
+void DemSystem::step() {
+  const double dt = settings_.time_step;
+  const double h = 0.5 * dt;
+  const bool two_d = settings_.dimension == 2;
+  // Kick (half) and drift; predicted velocities for the dashpots at t_{n+1}; the
+  // largest displacement since the last neighbour build (a max: order-independent).
+  max_displacement2_ = two_d ? kick_drift<2>(h, dt) : kick_drift<3>(h, dt);
   time_ += dt;
   ++steps_;
   compute_forces(dt);
-#pragma omp parallel for schedule(static) if (n > parallel_min)
-  for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
-    const std::size_t i = ii;
-    p.velocity[i] += h * p.inverse_mass[i] * p.force[i];
-    p.angular_velocity[i] += h * p.inverse_inertia[i] * p.torque[i];
-  }
+  two_d ? kick<2>(h) : kick<3>(h);
 }
 
 void DemSystem::advance(std::size_t n_steps) {
@@ -275,8 +406,9 @@ double DemSystem::elastic_energy(const LawPair<Law>& laws) const {
   double e = 0;
   for (std::size_t k = 0; k < neighbors_.pair_count(); ++k) {
     if (pair_force_.size() <= k) continue;
-    const bool bonded = neighbors_.state(k).neck.bonded;  // bonded necks store energy in tension
-    if (pair_force_[k].overlap <= 0 && !bonded) continue;
+    // Bonded necks and formed JKR contacts also store energy at negative overlap.
+    const bool held = neighbors_.state(k).neck.bonded || neighbors_.state(k).jkr.in_contact;
+    if (pair_force_[k].overlap <= 0 && !held) continue;
     const std::size_t i = neighbors_.owner(k), j = neighbors_.partner(k);
     const Vec3 d = settings_.box.separation(p.position[i], p.position[j]);
     const auto g = pair_geometry(i, j, d, d.norm());
@@ -286,7 +418,8 @@ double DemSystem::elastic_energy(const LawPair<Law>& laws) const {
   for (std::size_t w = 0; w < walls_.walls.size(); ++w)
     for (std::size_t i = 0; i < n; ++i) {
       const double distance = walls_.walls[w].distance(p.position[i], time_);
-      if (distance >= p.radius[i] && !walls_.state[w * n + i].neck.bonded) continue;
+      const PairState& st = walls_.state[w * n + i];
+      if (distance >= p.radius[i] && !st.neck.bonded && !st.jkr.in_contact) continue;
       const auto g = wall_geometry(i, walls_.walls[w], distance);
       e += laws.elastic_energy(g, walls_.state[w * n + i].tangential_spring, true);
     }
@@ -324,9 +457,13 @@ Vec3 DemSystem::angular_momentum() const {
 }
 
 std::size_t DemSystem::contact_count() const {
+  // A formed JKR contact at negative overlap still touches over its contact patch.
   std::size_t c = 0;
-  for (const auto& f : pair_force_) c += f.overlap > 0;
-  for (const auto& f : wall_force_) c += f.overlap > 0;
+  for (std::size_t k = 0; k < pair_force_.size(); ++k)
+    c += pair_force_[k].overlap > 0 ||
+         (k < neighbors_.pair_count() && neighbors_.state(k).jkr.in_contact);
+  for (std::size_t k = 0; k < wall_force_.size(); ++k)
+    c += wall_force_[k].overlap > 0 || (k < walls_.state.size() && walls_.state[k].jkr.in_contact);
   return c;
 }
 

@@ -9,7 +9,8 @@
 // velocity v_{n+1/2}, consistent with the drift.
 //
 // 2D (dimension 2) is one particle layer in the x–y plane: z forces, and x/y
-// torques, are zeroed, so the same code runs both.
+// torques, are zeroed, and the integrator moves only x, y and rotates only about z
+// (velocities set from outside are brought into the plane by invalidate()).
 #pragma once
 #include <cmath>
 #include <vector>
@@ -79,6 +80,10 @@ class DemSystem {
   const PairForce& wall_force(std::size_t w, std::size_t i) const {
     return wall_force_[w * particles_.size() + i];
   }
+  /// Particles checked against wall w until the next neighbour build (ascending).
+  const std::vector<std::uint32_t>& wall_candidates(std::size_t w) const {
+    return wall_candidates_[w];
+  }
 
   EnergyBreakdown energy() const;
   Vec3 linear_momentum() const;
@@ -95,7 +100,14 @@ class DemSystem {
   template <class Law>
   double elastic_energy(const LawPair<Law>& laws) const;
   void compute_forces(double spring_dt);
+  template <int kDim>
+  double kick_drift(double h, double dt);  ///< returns the largest displacement^2
+  template <int kDim>
+  void kick(double h);
+  /// 2D: zeroes the z velocity and the x, y angular velocities (and their predictions).
+  void freeze_out_of_plane();
   void ensure_neighbors();
+  void build_wall_candidates();
   contact::ContactGeometry pair_geometry(std::size_t i, std::size_t j, const Vec3& d,
                                          double dist) const;
   contact::ContactGeometry wall_geometry(std::size_t i, const Wall& w, double distance) const;
@@ -108,7 +120,10 @@ class DemSystem {
   NeighborListSettings list_settings_;
   std::vector<PairForce> pair_force_;
   std::vector<PairForce> wall_force_;
-  std::vector<Vec3> displacement_;       ///< drift since the last neighbour build [m]
+  /// Per wall, the particles that can touch it before the next neighbour build.
+  std::vector<std::vector<std::uint32_t>> wall_candidates_;
+  double wall_range_ = 0;           ///< largest particle–wall gap at which the wall law acts [m]
+  std::vector<Vec3> displacement_;  ///< drift since the last neighbour build [m]
   double max_displacement2_ = INFINITY;  ///< max |displacement|^2; inf forces a build
   double time_ = 0;
   std::size_t steps_ = 0;

@@ -67,72 +67,88 @@ void NeighborList::build(const ParticleStore& p, const PeriodicBox& box,
   auto cell_index = [&](int cx, int cy, int cz) { return (cz * nc[1] + cy) * nc[0] + cx; };
   const std::size_t n_cells = static_cast<std::size_t>(nc[0]) * nc[1] * nc[2];
 
-  // Counting sort of particles into cells.
-  std::vector<std::uint32_t> particle_cell(n);
+  // Counting sort of particles into cells (ascending particle index within a cell).
+  cell_of_.resize(n);
   cell_start_.assign(n_cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = p.position[i];
-    particle_cell[i] = cell_index(cell_coord(x, 0), cell_coord(x, 1), cell_coord(x, 2));
-    ++cell_start_[particle_cell[i] + 1];
+    cell_of_[i] = cell_index(cell_coord(x, 0), cell_coord(x, 1), cell_coord(x, 2));
+    ++cell_start_[cell_of_[i] + 1];
   }
   for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_particles_.resize(n);
   {
     std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[particle_cell[i]]++] = i;
+    for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[cell_of_[i]]++] = i;
   }
 
-  // Candidate pairs from the neighbouring cells (deduplicated: with few cells in a
-  // periodic direction several offsets map to the same cell).
+  // Rows are searched cell by cell, so each cell's stencil is set up once and the
+  // particles searched one after the other are neighbours in space; the rows land in
+  // a scratch buffer and are then copied into CSR order.
   const bool had_rows = offset_.size() == n + 1;
-  new_offset_.assign(n + 1, 0);
-  new_partner_.clear();
-  std::vector<std::uint32_t> row;
-  std::vector<int> neighbour_cells;
-  int last_cell = -1;  // consecutive particles often share a cell: reuse its stencil
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& xi = p.position[i];
-    const int cx = cell_coord(xi, 0), cy = cell_coord(xi, 1), cz = cell_coord(xi, 2);
-    const int own_cell = cell_index(cx, cy, cz);
-    if (own_cell != last_cell) {
-      last_cell = own_cell;
-      neighbour_cells.clear();
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            int c[3] = {cx + dx, cy + dy, cz + dz};
-            bool inside = true;
-            for (int k = 0; k < 3; ++k) {
-              if (c[k] >= 0 && c[k] < nc[k]) continue;
-              if (box.periodic[k] && nc[k] > 1)
-                c[k] = (c[k] + nc[k]) % nc[k];
-              else
-                inside = false;
+  row_start_.resize(n);
+  row_length_.resize(n);
+  scratch_partner_.clear();
+  std::vector<int> stencil;
+  for (int cz = 0; cz < nc[2]; ++cz)
+    for (int cy = 0; cy < nc[1]; ++cy)
+      for (int cx = 0; cx < nc[0]; ++cx) {
+        const int own_cell = cell_index(cx, cy, cz);
+        if (cell_start_[own_cell] == cell_start_[own_cell + 1]) continue;
+        // Neighbouring cells: per direction the coordinates -1, 0, +1 away, wrapped
+        // where periodic and deduplicated (with two cells in a periodic direction
+        // -1 and +1 are the same cell); the stencil is their product.
+        std::array<std::array<int, 3>, 3> near{};
+        std::array<int, 3> n_near{};
+        const int own[3] = {cx, cy, cz};
+        for (int k = 0; k < 3; ++k)
+          for (int d = -1; d <= 1; ++d) {
+            int c = own[k] + d;
+            if (c < 0 || c >= nc[k]) {
+              if (!box.periodic[k] || nc[k] == 1) continue;
+              c = (c + nc[k]) % nc[k];
             }
-            if (inside) neighbour_cells.push_back(cell_index(c[0], c[1], c[2]));
+            if (std::find(near[k].begin(), near[k].begin() + n_near[k], c) ==
+                near[k].begin() + n_near[k])
+              near[k][n_near[k]++] = c;
           }
-      std::sort(neighbour_cells.begin(), neighbour_cells.end());
-      neighbour_cells.erase(std::unique(neighbour_cells.begin(), neighbour_cells.end()),
-                            neighbour_cells.end());
-    }
-    row.clear();
-    for (int c : neighbour_cells)
-      for (std::uint32_t t = cell_start_[c]; t < cell_start_[c + 1]; ++t) {
-        const std::uint32_t j = cell_particles_[t];
-        if (j <= i) continue;
-        const double reach = p.radius[i] + p.radius[j] + s.interaction_range + s.skin;
-        if (box.separation(xi, p.position[j]).squaredNorm() < reach * reach) row.push_back(j);
+        stencil.clear();
+        for (int a = 0; a < n_near[2]; ++a)
+          for (int b = 0; b < n_near[1]; ++b)
+            for (int c = 0; c < n_near[0]; ++c)
+              stencil.push_back(cell_index(near[0][c], near[1][b], near[2][a]));
+
+        for (std::uint32_t t = cell_start_[own_cell]; t < cell_start_[own_cell + 1]; ++t) {
+          const std::uint32_t i = cell_particles_[t];
+          const Vec3& xi = p.position[i];
+          const std::size_t begin = scratch_partner_.size();
+          for (int c : stencil)
+            for (std::uint32_t u = cell_start_[c]; u < cell_start_[c + 1]; ++u) {
+              const std::uint32_t j = cell_particles_[u];
+              if (j <= i) continue;
+              const double reach = p.radius[i] + p.radius[j] + s.interaction_range + s.skin;
+              if (box.separation(xi, p.position[j]).squaredNorm() < reach * reach)
+                scratch_partner_.push_back(j);
+            }
+          // Pairs whose history is active (touching, or held by a sintering neck at
+          // any separation) stay in the list even beyond the search reach.
+          if (had_rows)
+            for (std::uint32_t a = offset_[i]; a < offset_[i + 1]; ++a)
+              if (state_[a].active()) scratch_partner_.push_back(partner_[a]);
+          const auto row = scratch_partner_.begin() + static_cast<std::ptrdiff_t>(begin);
+          std::sort(row, scratch_partner_.end());
+          scratch_partner_.erase(std::unique(row, scratch_partner_.end()), scratch_partner_.end());
+          row_start_[i] = static_cast<std::uint32_t>(begin);
+          row_length_[i] = static_cast<std::uint32_t>(scratch_partner_.size() - begin);
+        }
       }
-    // Pairs whose history is active (touching, or held by a sintering neck at any
-    // separation) stay in the list even beyond the search reach.
-    if (had_rows)
-      for (std::uint32_t a = offset_[i]; a < offset_[i + 1]; ++a)
-        if (state_[a].active()) row.push_back(partner_[a]);
-    std::sort(row.begin(), row.end());
-    row.erase(std::unique(row.begin(), row.end()), row.end());
-    new_partner_.insert(new_partner_.end(), row.begin(), row.end());
-    new_offset_[i + 1] = static_cast<std::uint32_t>(new_partner_.size());
-  }
+  new_offset_.resize(n + 1);
+  new_offset_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) new_offset_[i + 1] = new_offset_[i] + row_length_[i];
+  new_partner_.resize(scratch_partner_.size());
+  for (std::size_t i = 0; i < n; ++i)
+    std::copy_n(scratch_partner_.begin() + row_start_[i], row_length_[i],
+                new_partner_.begin() + new_offset_[i]);
 
   // Carry history over: merge old and new rows (both sorted by partner).
   new_state_.assign(new_partner_.size(), PairState{});

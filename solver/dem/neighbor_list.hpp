@@ -66,8 +66,11 @@ class NeighborList {
   std::size_t rebuilds_ = 0;
 
   // Linked-cell scratch (kept to avoid reallocation).
+  std::vector<std::uint32_t> cell_of_;  // cell of each particle
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> cell_particles_;
+  std::vector<std::uint32_t> row_start_, row_length_;  // rows in scratch_partner_
+  std::vector<std::uint32_t> scratch_partner_;         // rows in cell order
   std::vector<std::uint32_t> new_offset_, new_partner_;
   std::vector<PairState> new_state_;
 };

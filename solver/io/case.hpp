@@ -47,7 +47,12 @@ struct Material {
   double poisson_ratio = 0.3;  ///< nu in [0, 0.5)
 };
 
-enum class ContactModel { linear_spring_dashpot, hertz_mindlin };
+enum class ContactModel { linear_spring_dashpot, hertz_mindlin, jkr };
+
+/// Which JKR energy the case gives: the surface energy Gamma of each surface (work of
+/// adhesion w = 2 Gamma; the printed S2/EDEM force law) or w itself (the printed
+/// pull-off force 1.5 pi Gamma R*); see contact::JkrEnergyConvention.
+enum class JkrEnergyInput { surface_energy, work_of_adhesion };
 
 /// K21/K37 write `m` without saying which mass: the damping (and the Hooke contact
 /// duration) uses either the pair's reduced mass m* (default) or the particle mass.
@@ -72,6 +77,10 @@ struct ContactSettings {
   TorqueArm torque_arm = TorqueArm::radius;
   /// Hertz stability check: approach speed of the reference collision [m/s].
   double reference_impact_velocity = 1.0;
+  // JKR (model = jkr; Hertz–Mindlin damping and friction)
+  double jkr_energy = 0;  ///< [J/m^2] > 0: Gamma or w, as jkr_energy_input says
+  JkrEnergyInput jkr_energy_input = JkrEnergyInput::surface_energy;
+  bool walls_cohesive = false;  ///< JKR adhesion on particle–wall contacts too (default: Hertz)
 };
 
 /// Solid-bridge sintering (Kuwagi 2000 §2.3.3, Eq. 5-20; defaults: Table 1, Case 1).
@@ -156,6 +165,51 @@ struct OutputSettings {
   /// cohesion; this forces it on for the other laws).
   bool agglomerates = false;
   ReboundMode agglomerate_rebound = ReboundMode::paper;
+  /// Time of the final agglomerate report (size distributions, bed snapshot) [s]:
+  /// the first output at or after it; 0 = end_time.
+  double agglomerate_report_time = 0;
+};
+
+/// Two-way coupled gas phase ([gas]; docs/case-format.md, "Gas"): a planar staggered
+/// grid over the domain's x-y extent, the uniform or nozzle inlet on the bottom face,
+/// a pressure outlet on the top face, walls at the sides. Strings are checked against
+/// the allowed values when read; sim/gas_coupling maps them to the solver's enums.
+struct GasInletSettings {
+  double superficial_velocity = 0;  ///< U over the whole bottom face [m/s] >= 0
+  std::vector<int> nozzle_cells;    ///< bottom-face cells of the nozzles; empty = uniform
+};
+
+struct GasRampSettings {
+  bool enabled = false;
+  std::vector<double> levels;  ///< superficial velocities, increasing [m/s]
+  double settling_time = 0;    ///< per level, before averaging [s] >= 0
+  double window = 0;           ///< averaging window per level [s] > 0
+};
+
+struct GasSettings {
+  bool enabled = false;
+  int cells_x = 0, cells_y = 0;          ///< grid over [domain.min, domain.max] in x and y
+  double density = 0;                    ///< rho_g [kg/m^3] > 0
+  double viscosity = 0;                  ///< mu [Pa s] > 0
+  bool viscous_stress = false;           ///< div(eps tau) (Kuwagi: off)
+  bool gravity = false;                  ///< eps rho_g g (Kuwagi: off)
+  std::string side_walls = "free_slip";  ///< free_slip | no_slip
+  std::string drag = "kuwagi";           ///< kuwagi | gidaspow
+  double switch_voidage = 0.8;           ///< dense/dilute switch, (0, 1]
+  double shape_factor = 1.0;             ///< Gidaspow phi in (0, 1]
+  double drag_scale = 1.0;               ///< Gidaspow xi > 0
+  std::string pressure_force = "k30_effective_buoyancy";  ///< | resolved_gradient | none
+  std::string mapping = "cell_centre";                    ///< | cloud_in_cell
+  std::string voidage_conversion = "hoomans";             ///< 2D: hoomans | layer
+  double depth = 0;         ///< particle layer / slab thickness [m]; 0 = mean diameter (2D)
+  int dem_substeps = 10;    ///< DEM steps per gas step, >= 1
+  int max_iterations = 50;  ///< SIMPLEC iterations per gas step, >= 1
+  double tolerance = 1e-6;  ///< momentum and mass residuals, > 0
+  GasInletSettings inlet;
+  GasRampSettings ramp;  ///< stepped ramp up and down instead of the constant inlet
+  double probe_low = 0;  ///< pressure-drop probe heights [m] within the domain
+  double probe_high = 0;
+  double probe_interval = 1e-3;  ///< [s] between rows of the Delta P(t) series, > 0
 };
 
 struct Case {
@@ -171,6 +225,7 @@ struct Case {
   CohesionSettings cohesion;
   ParticleSettings particles;
   OutputSettings output;
+  GasSettings gas;
 };
 
 }  // namespace fbvv::io

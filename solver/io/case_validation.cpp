@@ -185,9 +185,10 @@ void check_material(const Case& c, const Checker& ck) {
   ck.positive(m.density, "material.density", "the particle density [kg/m^3]");
   ck.require(std::isfinite(m.youngs_modulus) && m.youngs_modulus >= 0, "material.youngs_modulus",
              fmt::format("found {}; allowed: a Young's modulus > 0 [Pa]", num(m.youngs_modulus)));
-  if (c.contact.model == ContactModel::hertz_mindlin)
+  if (c.contact.model != ContactModel::linear_spring_dashpot)
     ck.require(m.youngs_modulus > 0, "material.youngs_modulus",
-               "contact.model = \"hertz_mindlin\" needs a Young's modulus > 0 [Pa]");
+               fmt::format("contact.model = \"{}\" needs a Young's modulus > 0 [Pa]",
+                           c.contact.model == ContactModel::jkr ? "jkr" : "hertz_mindlin"));
   ck.require(std::isfinite(m.poisson_ratio) && m.poisson_ratio >= 0 && m.poisson_ratio < 0.5,
              "material.poisson_ratio",
              fmt::format("found {}; allowed: 0 <= nu < 0.5", num(m.poisson_ratio)));
@@ -211,7 +212,15 @@ void check_contact(const Case& c, const Checker& ck) {
   } else if (k.damping_mass == DampingMass::particle) {
     ck.fail("contact.damping_mass",
             "\"particle\" applies to the linear spring-dashpot (Kuwagi K37) only; "
-            "Hertz-Mindlin damps with m*");
+            "Hertz-Mindlin and JKR damp with m*");
+  }
+  if (k.model == ContactModel::jkr) {
+    const bool gamma = k.jkr_energy_input == JkrEnergyInput::surface_energy;
+    ck.require(std::isfinite(k.jkr_energy) && k.jkr_energy > 0,
+               gamma ? "contact.surface_energy" : "contact.work_of_adhesion",
+               fmt::format("found {}; allowed: {} > 0 [J/m^2] (without adhesion use "
+                           "contact.model = \"hertz_mindlin\")",
+                           num(k.jkr_energy), gamma ? "Gamma" : "w"));
   }
   ck.require(std::isfinite(k.restitution) && k.restitution > 0 && k.restitution <= 1,
              "contact.restitution",

@@ -9,6 +9,7 @@
 
 #include "solver/contact/damping.hpp"
 #include "solver/contact/hertz_mindlin.hpp"
+#include "solver/contact/jkr.hpp"
 #include "solver/contact/linear_spring_dashpot.hpp"
 #include "solver/core/constants.hpp"
 #include "solver/io/size_distribution.hpp"
@@ -114,6 +115,27 @@ ContactTimeScale duration_of(const Case& c, const Collision& k) {
         "approach speed at t = 0, {:.6g} m/s)",
         kh, e_star, k.reduced_radius, k.reduced_mass, v, cs.reference_impact_velocity,
         k.approach_speed);
+    if (cs.model == ContactModel::jkr && (!k.wall || cs.walls_cohesive) && cs.jkr_energy > 0) {
+      // A slow adhesive contact oscillates about the zero-load equilibrium a_0 with the
+      // stiffness dF/d delta = (6/5) E* a_0; strong adhesion makes it faster than the
+      // Hertz collision, and then it sets the time scale.
+      const contact::Jkr jkr({e_star, cs.jkr_energy,
+                              cs.jkr_energy_input == JkrEnergyInput::surface_energy
+                                  ? contact::JkrEnergyConvention::surface_energy
+                                  : contact::JkrEnergyConvention::work_of_adhesion});
+      const double a0 = jkr.zero_load_contact_radius(k.reduced_radius);
+      const double k0 = 1.2 * e_star * a0;
+      const double t0 = constants::pi * std::sqrt(k.reduced_mass / k0);
+      if (t0 < t.duration) {
+        t.duration = t0;
+        t.formula = fmt::format(
+            "JKR: t_contact = pi sqrt(m*/k_0), k_0 = (6/5) E* a_0 = {:.6g} N/m, a_0 = (9 pi w "
+            "R*^2 / (2 E*))^(1/3) = {:.6g} m with w = {:.6g} J/m^2, E* = {:.6g} Pa, R* = {:.6g} "
+            "m, m* = {:.6g} kg (shorter than the Hertz collision at v = {:.6g} m/s, {:.6g} s)",
+            k0, a0, jkr.work_of_adhesion(), e_star, k.reduced_radius, k.reduced_mass, v,
+            contact::hertz_contact_duration(k.reduced_mass, kh, v));
+      }
+    }
   }
   t.max_time_step = t.duration / c.simulation.min_steps_per_contact;
   return t;

@@ -3,8 +3,11 @@
 //   dt <= t_contact / simulation.min_steps_per_contact.
 // Linear spring–dashpot (Kuwagi K12, K37): t_contact = pi / sqrt(k_n/m* - (eta_n/2m*)^2),
 //   eta_n = 2 gamma(e) sqrt(k_n m_d), m_d = m* ("reduced") or the particle mass.
-// Hertz: t_contact = 3.218065 (m*^2 / (K^2 v))^(1/5) (exact; see hertz_mindlin.hpp), K = (4/3) E* sqrt(R*),
+// Hertz: t_contact = 3.218065 (m*^2 / (K^2 v))^(1/5) (exact; see hertz_mindlin.hpp), K = (4/3) E*
+// sqrt(R*),
 //   undamped (damping only lengthens it), v = the reference impact velocity.
+// JKR: the Hertz duration, or the half period pi sqrt(m*/k_0) of small oscillations
+//   about the zero-load equilibrium, k_0 = (6/5) E* a_0, when that is shorter.
 // The collisions considered are those the DEM can produce: two moving particles (the
 // two smallest), a moving particle on a fixed one, and a moving particle on a wall.
 #pragma once

@@ -75,7 +75,7 @@ void sample_contacts(const dem::DemSystem& sys, const dem::LawPair<Law>& laws,
     c.i = i;
     c.j = j;
     c.overlap = p.radius[i] + p.radius[j] - dist;
-    c.in_contact = c.overlap > 0.0;
+    c.in_contact = c.overlap > 0.0 || st.jkr.in_contact;  // JKR: also at negative overlap
     c.has_neck = kSintering && st.neck.bonded;
     if (!c.in_contact && !c.has_neck) continue;
     if constexpr (kSintering) {
@@ -121,7 +121,7 @@ void sample_contacts(const dem::DemSystem& sys, const dem::LawPair<Law>& laws,
       c.j = w;
       c.wall = true;
       c.overlap = p.radius[i] - distance;
-      c.in_contact = c.overlap > 0.0;
+      c.in_contact = c.overlap > 0.0 || st.jkr.in_contact;
       c.has_neck = kSintering && st.neck.bonded;
       if (!c.in_contact && !c.has_neck) continue;
       if constexpr (kSintering) {

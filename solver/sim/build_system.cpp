@@ -77,6 +77,32 @@ dem::ContactLaws make_sintering_laws(const io::Case& c,
       contact::SinteringLinear(b, wall, contact::BridgePartner::wall, vdw)};
 }
 
+/// JKR particle–particle law; the rigid wall is non-cohesive (w = 0: Hertz–Mindlin)
+/// unless contact.walls_cohesive.
+dem::ContactLaws make_jkr_laws(const io::Case& c, double wall_mu) {
+  const auto& cs = c.contact;
+  const auto& m = c.material;
+  contact::JkrDemParams p;
+  p.jkr.effective_youngs_modulus = contact::effective_youngs_modulus(
+      m.youngs_modulus, m.poisson_ratio, m.youngs_modulus, m.poisson_ratio);
+  p.jkr.surface_energy = cs.jkr_energy;
+  p.jkr.convention = cs.jkr_energy_input == io::JkrEnergyInput::surface_energy
+                         ? contact::JkrEnergyConvention::surface_energy
+                         : contact::JkrEnergyConvention::work_of_adhesion;
+  p.effective_shear_modulus = contact::effective_shear_modulus(m.youngs_modulus, m.poisson_ratio,
+                                                               m.youngs_modulus, m.poisson_ratio);
+  p.restitution = cs.restitution;
+  p.friction = cs.friction;
+  contact::JkrDemParams pw = p;  // rigid wall: only the particle deforms
+  pw.jkr.effective_youngs_modulus =
+      contact::effective_youngs_modulus(m.youngs_modulus, m.poisson_ratio, INFINITY, 0);
+  pw.effective_shear_modulus =
+      contact::effective_shear_modulus(m.youngs_modulus, m.poisson_ratio, INFINITY, 0);
+  pw.friction = wall_mu;
+  if (!cs.walls_cohesive) pw.jkr.surface_energy = 0.0;
+  return dem::JkrLaws{contact::JkrDem(p), contact::JkrDem(pw)};
+}
+
 }  // namespace
 
 dem::ContactLaws make_contact_laws(const io::Case& c) {
@@ -99,6 +125,7 @@ dem::ContactLaws make_contact_laws(const io::Case& c) {
                                                       contact::LinearSpringDashpot(pw)};
   }
   const auto& m = c.material;
+  if (cs.model == io::ContactModel::jkr) return make_jkr_laws(c, wall_mu);
   contact::HertzMindlinParams p;
   p.effective_youngs_modulus = contact::effective_youngs_modulus(m.youngs_modulus, m.poisson_ratio,
                                                                  m.youngs_modulus, m.poisson_ratio);

@@ -12,6 +12,7 @@
 #include "solver/io/vtk_writer.hpp"
 #include "solver/sim/agglomerate_snapshot.hpp"
 #include "solver/sim/build_system.hpp"
+#include "solver/sim/coupled_gas_recorder.hpp"
 #include "solver/sim/progress.hpp"
 
 namespace fbvv::sim {
@@ -70,14 +71,15 @@ results::Series size_distribution_series(std::string name, const analysis::Compo
   return s;
 }
 
-/// Final-state info metrics, the time series and the Fig. 8 distributions with plots.
+/// Info metrics and Fig. 8 distributions of the report snapshot (end_time, or
+/// output.agglomerate_report_time), the time series, and their plots.
 void add_agglomerate_results(const AgglomerateSnapshot& a, results::Series series,
                              results::CaseResult& r) {
   const auto& an = a.analysis;
   auto count = [](std::size_t v) { return static_cast<double>(v); };
   r.metrics.push_back(
       results::info("contact_points_total", count(an.contact_points.total), "1",
-                    "particle pairs touching or holding a neck at end_time (Table 2)"));
+                    "particle pairs touching or holding a neck at the report time (Table 2)"));
   r.metrics.push_back(results::info("contact_points_sintered", count(an.contact_points.sintered),
                                     "1",
                                     "pairs whose neck survives the rebound criterion (Table 2)"));
@@ -130,9 +132,45 @@ void add_agglomerate_results(const AgglomerateSnapshot& a, results::Series serie
   add("true_agglomerate_sizes", an.true_agglomerates, "true");
   add("superficial_agglomerate_sizes", an.superficial_agglomerates, "superficial");
   if (!dist.empty())
-    r.plots.push_back({"agglomerate_sizes", "Cumulative oversize distribution at end_time (Fig. 8)",
-                       "particles per agglomerate", "fraction of size >= s", true, false,
-                       std::move(dist)});
+    r.plots.push_back(
+        {"agglomerate_sizes",
+         fmt::format("Cumulative oversize distribution at t = {:.3g} s (Fig. 8)", a.time),
+         "particles per agglomerate", "fraction of size >= s", true, false, std::move(dist)});
+}
+
+/// The final bed as circles coloured by true agglomerate (Kuwagi Figs. 5-7), with the
+/// domain outline and, with a nozzle distributor, the nozzles on the bottom face.
+void add_bed_snapshot(const io::Case& c, const io::ParticleSnapshot& p,
+                      const AgglomerateSnapshot& a, results::CaseResult& r) {
+  const std::vector<int> label = true_agglomerate_labels(a);
+  results::Series bed{"bed_snapshot", {"x [m]", "y [m]", "r [m]", "true_agglomerate [1]"}, {}};
+  for (std::size_t i = 0; i < p.position.size(); ++i)
+    bed.rows.push_back({p.position[i].x(), p.position[i].y(), p.radius[i],
+                        i < label.size() ? static_cast<double>(label[i]) : -1.0});
+  const Vec3 lo = c.domain.min, hi = c.domain.max;
+  results::Series outline{
+      "domain_outline",
+      {"x [m]", "y [m]"},
+      {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}, {lo.x(), lo.y()}}};
+  std::vector<results::PlotLine> lines = {
+      {"bed_snapshot", "x [m]", "y [m]", "particles (colour: true agglomerate; grey: none)",
+       "circles", "r [m]", "true_agglomerate [1]"},
+      {"domain_outline", "x [m]", "y [m]", "walls", "lines"}};
+  r.series.push_back(std::move(bed));
+  r.series.push_back(std::move(outline));
+  if (c.gas.enabled && !c.gas.inlet.nozzle_cells.empty()) {
+    results::Series noz{"nozzles", {"x [m]", "y [m]"}, {}};
+    const double dx = (hi.x() - lo.x()) / c.gas.cells_x;
+    for (int k : c.gas.inlet.nozzle_cells) {
+      noz.rows.push_back({lo.x() + k * dx, lo.y()});
+      noz.rows.push_back({lo.x() + (k + 1) * dx, lo.y()});
+      noz.rows.push_back({NAN, NAN});  // breaks the line between nozzles
+    }
+    r.series.push_back(std::move(noz));
+    lines.push_back({"nozzles", "x [m]", "y [m]", "nozzles", "lines"});
+  }
+  r.plots.push_back({"bed_snapshot", fmt::format("Bed at t = {:.3g} s, true agglomerates", a.time),
+                     "x [m]", "y [m]", false, false, std::move(lines)});
 }
 
 }  // namespace
@@ -150,15 +188,18 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
           : n_steps;
   const bool snapshots = options.write_snapshots || c.output.snapshots;
   // Agglomerate analysis (Kuwagi 2000 §2.3.4): with necks or cohesion, or on request.
-  const bool agglomerates =
-      c.sintering.enabled || c.cohesion.model != io::CohesionModel::none || c.output.agglomerates;
+  const bool agglomerates = c.sintering.enabled || c.cohesion.model != io::CohesionModel::none ||
+                            c.contact.model == io::ContactModel::jkr || c.output.agglomerates;
   const dem::ContactLaws laws = make_contact_laws(c);  // the laws the system was built with
   AgglomerateSnapshotOptions aggl_options;
   aggl_options.method = c.output.agglomerate_rebound == io::ReboundMode::paper
                             ? analysis::ReboundMethod::paper
                             : analysis::ReboundMethod::exact;
   results::Series aggl_series = agglomerate_series();
-  AgglomerateSnapshot last_aggl;
+  AgglomerateSnapshot last_aggl, report_aggl;
+  io::ParticleSnapshot report_bed;
+  bool reported = false;  // the agglomerate report (distributions, bed) has been taken
+  const double report_time = c.output.agglomerate_report_time;
 
   const fs::path snap_stage = out_dir.string() + ".snapshots.tmp";
   if (snapshots) {
@@ -183,6 +224,11 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
     if (agglomerates) {
       last_aggl = analyse_agglomerate_snapshot(sys, laws, aggl_options);
       aggl_series.rows.push_back(agglomerate_row(last_aggl));
+      if (!reported && report_time > 0 && sys.time() >= report_time - 0.5 * dt) {
+        report_aggl = last_aggl;
+        report_bed = snapshot_of(sys);
+        reported = true;
+      }
       if (snapshots) {
         snap.label = true_agglomerate_labels(last_aggl);
         snap.label_name = "true_agglomerate";
@@ -194,29 +240,43 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
 
   ProgressLine progress("fbvv run " + c.name, c.simulation.end_time, "s");
   record();
-  for (std::size_t s = 1; s <= n_steps; ++s) {
-    sys.step();
-    if (s % out_every == 0 || s == n_steps) record();
-    if (options.progress && (s & 255) == 0)
-      progress.update(sys.time(), fmt::format("{} contacts", sys.contact_count()));
+  std::unique_ptr<CoupledGasRecorder> gas;
+  if (c.gas.enabled) gas = std::make_unique<CoupledGasRecorder>(c, sys);
+  std::size_t done = 0;
+  while (done < n_steps) {
+    // One gas step advances dem_substeps DEM steps (the last one may overshoot end_time
+    // by less than a gas step, said in the run's metrics); without gas, one DEM step.
+    const std::size_t before = done;
+    if (gas) {
+      gas->step();
+      done += static_cast<std::size_t>(c.gas.dem_substeps);
+    } else {
+      sys.step();
+      ++done;
+    }
+    if (done / out_every != before / out_every || done >= n_steps) record();
+    if (options.progress && (done >> 8) != (before >> 8))
+      progress.update(sys.time(), gas ? fmt::format("{} contacts, dP {:.1f} Pa",
+                                                    sys.contact_count(), gas->last_pressure_drop())
+                                      : fmt::format("{} contacts", sys.contact_count()));
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (options.progress) progress.finish();
 
   results::CaseResult r;
-  r.suite = "run";
-  r.case_id = c.name;
+  r.suite = options.suite;
+  r.case_id = options.case_id.empty() ? c.name : options.case_id;
   r.title = "Simulation run: " + c.name;
   r.description = "Case file " + c.source_path;
   r.provenance = results::current_provenance(
       c.source_sha256, c.simulation.threads > 0 ? c.simulation.threads : omp_get_max_threads());
   r.wall_time_s = wall;
-  const double particle_steps = static_cast<double>(sys.particles().size()) * n_steps;
+  const double particle_steps = static_cast<double>(sys.particles().size()) * done;
   const auto e = sys.energy();
   r.metrics.push_back(
       results::info("particles", sys.particles().size(), "1", "number of particles"));
-  r.metrics.push_back(results::info("steps", n_steps, "1", "time steps integrated"));
+  r.metrics.push_back(results::info("steps", done, "1", "DEM time steps integrated"));
   r.metrics.push_back(results::info("final_kinetic_energy", e.translational + e.rotational, "J",
                                     "kinetic energy at end_time"));
   r.metrics.push_back(
@@ -237,7 +297,15 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
        {{"energy", "t [s]", "kinetic_translational [J]", "translational kinetic", "lines"},
         {"energy", "t [s]", "elastic [J]", "elastic", "lines"},
         {"energy", "t [s]", "total [J]", "total (incl. gravity)", "lines"}}});
-  if (agglomerates) add_agglomerate_results(last_aggl, std::move(aggl_series), r);
+  if (agglomerates) {
+    if (!reported) {  // report at end_time (or the report time lies beyond it)
+      report_aggl = last_aggl;
+      report_bed = snapshot_of(sys);
+    }
+    add_agglomerate_results(report_aggl, std::move(aggl_series), r);
+    add_bed_snapshot(c, report_bed, report_aggl, r);
+  }
+  if (gas) gas->add_results(r);
   results::write_case_result(r, out_dir);
   if (snapshots) {
     fs::remove_all(out_dir / "snapshots");

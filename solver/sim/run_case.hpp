@@ -12,6 +12,8 @@ namespace fbvv::sim {
 struct RunOptions {
   bool progress = true;
   bool write_snapshots = false;  ///< overrides case output.snapshots when true
+  std::string suite = "run";     ///< suite of the result (campaigns: validation/<name>/<tier>)
+  std::string case_id;           ///< case id of the result; empty = the case name
 };
 
 /// Runs the case and writes <out_dir>/metrics.json, series/, snapshots/.

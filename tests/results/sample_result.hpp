@@ -66,6 +66,12 @@ inline CaseResult sample_result() {
   p.lines.push_back({"trajectory", "t [s]", "x [m]", "DEM", "linespoints"});
   p.lines.push_back({"trajectory", "t [s]", "v [m/s]", "velocity", "points"});
   r.plots.push_back(p);
+  Plot snap;  // a particle snapshot: circles with radius and colour columns
+  snap.name = "snapshot";
+  snap.title = "Particles";
+  snap.lines.push_back(
+      {"trajectory", "t [s]", "x [m]", "particles", "circles", "v [m/s]", "x [m]"});
+  r.plots.push_back(snap);
   return r;
 }
 

@@ -72,7 +72,11 @@ TEST(CaseIo, RoundTripIsExact) {
     for (std::size_t c = 0; c < w.series[0].columns.size(); ++c)
       EXPECT_TRUE(same_bits(r.series[0].rows[i][c], w.series[0].rows[i][c])) << i << "," << c;
 
-  ASSERT_EQ(r.plots.size(), 1u);
+  ASSERT_EQ(r.plots.size(), 2u);
+  EXPECT_EQ(r.plots[1].lines[0].style, "circles");
+  EXPECT_EQ(r.plots[1].lines[0].radius, "v [m/s]");
+  EXPECT_EQ(r.plots[1].lines[0].color, "x [m]");
+  EXPECT_TRUE(r.plots[0].lines[0].radius.empty());
   const auto& p = r.plots[0];
   EXPECT_EQ(p.name, "position");
   EXPECT_EQ(p.title, "Position over time");
@@ -293,6 +297,9 @@ TEST(CaseIo, WriterRejectsInvalidResultsAndWritesNothing) {
   rejected([](CaseResult& r) { r.suite = "validation//x"; });
   rejected([](CaseResult& r) { r.plots[0].lines[0].style = "bars"; });
   rejected([](CaseResult& r) { r.plots[0].lines.clear(); });
+  rejected([](CaseResult& r) { r.plots[1].lines[0].radius = "no such column"; });
+  rejected([](CaseResult& r) { r.plots[1].lines[0].color.clear(); });
+  rejected([](CaseResult& r) { r.plots[0].lines[0].radius = "x [m]"; });  // not circles
   rejected([](CaseResult& r) { r.title = "\xff\xfe not UTF-8"; });
 }
 

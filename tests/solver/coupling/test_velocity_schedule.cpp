@@ -67,6 +67,12 @@ TEST(PressureDropProbe, LinearPressure) {
     for (int i = 0; i < g.nx(); ++i) p[g.cell(i, j)] = 500 - 2e4 * g.y_center(j);
   const PressureDropProbe probe(g, 1.3e-3, 7.9e-3);
   EXPECT_NEAR(probe.measure(mask, p), 2e4 * 6.6e-3, 1e-9);
-  EXPECT_THROW(PressureDropProbe(g, 0.1e-3, 5e-3), InputError);
+  // The boundary half cells extrapolate: exact for a linear pressure, up to the faces.
+  const PressureDropProbe whole(g, 0.0, 10e-3);
+  EXPECT_NEAR(whole.measure(mask, p), 2e4 * 10e-3, 1e-9);
+  const PressureDropProbe low(g, 0.1e-3, 5e-3);
+  EXPECT_NEAR(low.measure(mask, p), 2e4 * 4.9e-3, 1e-9);
+  EXPECT_THROW(PressureDropProbe(g, -0.1e-3, 5e-3), InputError);
+  EXPECT_THROW(PressureDropProbe(g, 5e-3, 10.1e-3), InputError);
   EXPECT_THROW(PressureDropProbe(g, 5e-3, 4e-3), InputError);
 }

@@ -1,6 +1,8 @@
 // Unit tests: DEM system integration (solver/dem/dem_system.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <omp.h>
 
 #include "solver/core/random.hpp"
@@ -106,6 +108,42 @@ TEST(DemSystem, MovingWallPushesParticle) {
   DemSystem sys(p, walls, hooke(1000, 0.9, 0.5), settings(3, 1e-6, Vec3::Zero(), 0.02));
   sys.advance(20000);
   EXPECT_GT(sys.particles().velocity[0].y(), 0.05);
+}
+
+// Walls are checked only against the particles listed near them at the last
+// neighbour build: every particle touching a wall must be listed, and its contact
+// must be the one a brute-force check of every particle finds.
+TEST(DemSystem, WallCandidatesCoverEveryWallContact) {
+  ParticleStore p;
+  Random rng(7);
+  for (int i = 0; i < 60; ++i)
+    p.add(Vec3(0.0015 + 0.0025 * (i % 7), 0.0015 + 0.0025 * (i / 7), 0),
+          Vec3(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0), Vec3::Zero(), 1e-3, 2500, false);
+  std::vector<Wall> walls = {{"floor", Vec3::Zero(), Vec3::UnitY(), Vec3::Zero()},
+                             {"left", Vec3::Zero(), Vec3::UnitX(), Vec3::Zero()},
+                             {"right", Vec3(0.018, 0, 0), -Vec3::UnitX(), Vec3::Zero()}};
+  DemSystem sys(p, walls, hooke(1000, 0.5, 0.5), settings(2, 2e-6, Vec3(0, -9.81, 0), 0.02));
+  std::size_t contacts_seen = 0;
+  for (int block = 0; block < 100; ++block) {
+    sys.advance(100);
+    const auto& q = sys.particles();
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      const auto& listed = sys.wall_candidates(w);
+      ASSERT_TRUE(std::is_sorted(listed.begin(), listed.end()));
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        const double overlap = q.radius[i] - walls[w].distance(q.position[i], sys.time());
+        if (overlap <= 0) {
+          EXPECT_EQ(sys.wall_force(w, i).overlap, 0.0);
+          continue;
+        }
+        ++contacts_seen;
+        EXPECT_TRUE(std::binary_search(listed.begin(), listed.end(), i))
+            << "wall " << w << " particle " << i;
+        EXPECT_EQ(sys.wall_force(w, i).overlap, overlap);
+      }
+    }
+  }
+  EXPECT_GT(contacts_seen, 100u);
 }
 
 }  // namespace

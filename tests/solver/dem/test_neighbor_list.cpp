@@ -109,7 +109,9 @@ TEST(NeighborList, TransposedIndexListsEveryEntryOnce) {
     for (std::uint32_t t = nl.transposed_begin(j); t < nl.transposed_begin(j + 1); ++t) {
       const auto k = nl.transposed_entry(t);
       EXPECT_EQ(nl.partner(k), j);
-      if (t > nl.transposed_begin(j)) EXPECT_GT(k, last);
+      if (t > nl.transposed_begin(j)) {
+        EXPECT_GT(k, last);
+      }
       last = k;
       ++seen[k];
     }

@@ -1,0 +1,84 @@
+// `fbvv validate CAMPAIGN --tier T`: runs a validation campaign (validation/<name>/,
+// docs/validation.md), skipping cases whose results are complete for the same case
+// text and build, and writes the campaign metrics against the paper.
+#include <fmt/core.h>
+
+#include <filesystem>
+
+#include "app/commands.hpp"
+#include "results/results.hpp"
+#include "solver/core/error.hpp"
+#include "validation/campaign.hpp"
+
+namespace fbvv::app {
+namespace {
+
+struct ValidateOptions {
+  std::string campaign;
+  std::string tier = "smoke";
+  std::string output = "out/results/validation";
+  std::string campaigns_dir = std::string(FBVV_SOURCE_DIR) + "/validation";
+  bool quiet = false;
+  bool rerun = false;
+  bool list = false;
+};
+
+int run_validate(const ValidateOptions& o) {
+  namespace fs = std::filesystem;
+  if (o.list) {
+    for (const auto& e : fs::directory_iterator(o.campaigns_dir))
+      if (fs::exists(e.path() / "campaign.toml")) {
+        const auto d = validation::load_campaign(e.path());
+        fmt::print("{}: {}\n", d.name, d.title);
+        for (const auto& t : d.tiers) fmt::print("  tier {}: {}\n", t.id, t.description);
+      }
+    return exit_ok;
+  }
+  if (o.campaign.empty()) throw InputError("validate: name a campaign (see --list)");
+  const fs::path folder = fs::path(o.campaigns_dir) / o.campaign;
+  if (!fs::exists(folder / "campaign.toml"))
+    throw InputError(fmt::format("validate: no campaign '{}' ({} has no campaign.toml; see --list)",
+                                 o.campaign, folder.string()));
+  const auto d = validation::load_campaign(folder);
+  validation::CampaignRunOptions ro;
+  ro.output = fs::path(o.output) / d.name;
+  ro.progress = !o.quiet;
+  ro.rerun = o.rerun;
+  const auto outcome = validation::run_campaign(d, o.tier, ro);
+  const auto& r = outcome.result;
+  print_case_result(r);
+  int failed = 0;
+  for (const auto& m : r.metrics) failed += m.verdict() == results::Verdict::fail;
+  for (const auto& [id, secs] : outcome.case_wall_times)
+    fmt::print("   case {} ran in {:.1f} s\n", id, secs);
+  fmt::print(
+      "{} tier {}: {} case(s) run, {} skipped as complete; {} check(s) failed; results in {}\n",
+      d.name, o.tier, outcome.cases_run, outcome.cases_skipped, failed,
+      (ro.output / o.tier).string());
+  return failed ? exit_failed : exit_ok;
+}
+
+}  // namespace
+
+CommandBody register_validate(CLI::App& app) {
+  auto opts = std::make_shared<ValidateOptions>();
+  auto* sub = app.add_subcommand(
+      "validate",
+      "Run a validation campaign tier (its cases, then its metrics against the paper). Cases "
+      "already complete for the same case text and build are skipped, so an interrupted "
+      "campaign resumes. Exit 1 if a check against the paper fails.");
+  sub->add_option("campaign", opts->campaign, "campaign name (e.g. kuwagi2000)");
+  sub->add_option("--tier", opts->tier, "smoke | standard | full (see --list)")
+      ->capture_default_str();
+  sub->add_option("-o,--output", opts->output,
+                  "results root; the campaign writes <root>/<name>/<tier>/")
+      ->capture_default_str();
+  sub->add_option("--campaigns", opts->campaigns_dir, "folder holding the campaign folders")
+      ->capture_default_str();
+  sub->add_flag("-q,--quiet", opts->quiet, "no progress lines");
+  sub->add_flag("--rerun", opts->rerun, "run every case again, even if complete");
+  sub->add_flag("--list", opts->list, "list the campaigns and their tiers and exit");
+  return [opts] { return run_validate(*opts); };
+}
+
+}  // namespace fbvv::app

@@ -1,0 +1,123 @@
+// Coupled gas run recorder (coupled_gas_recorder.hpp).
+#include "solver/sim/coupled_gas_recorder.hpp"
+
+#include <cmath>
+
+#include "results/metric_builders.hpp"
+#include "solver/analysis/ums_extraction.hpp"
+#include "solver/core/error.hpp"
+
+namespace fbvv::sim {
+
+CoupledGasRecorder::CoupledGasRecorder(const io::Case& c, dem::DemSystem& dem)
+    : gas_(c, dem),
+      end_time_(c.simulation.end_time),
+      probe_interval_(c.gas.probe_interval),
+      series_{"pressure_drop",
+              {"t [s]", "pressure_drop [Pa]", "inlet_velocity [m/s]", "weight_per_area [Pa]"},
+              {}} {
+  next_sample_ = gas_.coupler().time();
+}
+
+void CoupledGasRecorder::step() {
+  const auto report = gas_.step();
+  ++steps_;
+  iterations_ += report.iterations;
+  if (!report.converged) ++unconverged_;
+  last_dp_ = gas_.pressure_drop();
+  const double t = gas_.coupler().time();
+  times_.push_back(t);
+  dps_.push_back(last_dp_);
+  if (t >= next_sample_ - 1e-12) {
+    series_.rows.push_back({t, last_dp_, gas_.inlet_velocity(), gas_.weight_per_area()});
+    while (next_sample_ <= t + 1e-12) next_sample_ += probe_interval_;
+  }
+}
+
+void CoupledGasRecorder::add_results(results::CaseResult& r) const {
+  using results::info;
+  const double wa = gas_.weight_per_area();
+  r.metrics.push_back(
+      info("bed_weight_per_area", wa, "Pa",
+           "sum m g / (width x depth), depth " + std::to_string(gas_.depth()) + " m"));
+  r.metrics.push_back(info("gas_time_step", gas_.gas_time_step(), "s", "dt_DEM x dem_substeps"));
+  r.metrics.push_back(info("gas_iterations_mean", steps_ ? double(iterations_) / steps_ : 0.0, "1",
+                           "SIMPLEC iterations per gas step"));
+  r.metrics.push_back(info("gas_steps_unconverged", double(unconverged_), "1",
+                           "gas steps that ended at max_iterations"));
+  // Second half of the run: mean and standard deviation of Delta P.
+  const double t_half = times_.empty() ? 0 : 0.5 * (times_.front() + times_.back());
+  double sum = 0, sq = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < times_.size(); ++k)
+    if (times_[k] >= t_half) {
+      sum += dps_[k];
+      sq += dps_[k] * dps_[k];
+      ++n;
+    }
+  const double mean = n ? sum / n : NAN;
+  const double sd = n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : NAN;
+  r.metrics.push_back(info("mean_pressure_drop", mean, "Pa",
+                           "bed pressure drop at the probe, mean over the second half of the run"));
+  r.metrics.push_back(info("pressure_drop_std", sd, "Pa",
+                           "standard deviation of Delta P over the second half of the run"));
+  r.metrics.push_back(info("mean_pressure_drop_over_weight", mean / wa, "1",
+                           "mean Delta P / (W / A): 1 for a fluidized bed with the probe spanning "
+                           "the whole bed"));
+  r.series.push_back(series_);
+  r.plots.push_back(
+      {"pressure_drop",
+       "Bed pressure drop vs time",
+       "t [s]",
+       "Delta P [Pa]",
+       false,
+       false,
+       {{"pressure_drop", "t [s]", "pressure_drop [Pa]", "Delta P at the probe", "lines"},
+        {"pressure_drop", "t [s]", "weight_per_area [Pa]", "bed weight / area", "lines"}}});
+  const auto* ramp = gas_.ramp();
+  if (ramp == nullptr) return;
+  analysis::PressureCurve up, down;
+  gas_.ramp_averages()->branch(coupling::RampBranch::up, up.velocity, up.pressure_drop);
+  gas_.ramp_averages()->branch(coupling::RampBranch::down, down.velocity, down.pressure_drop);
+  results::Series curve{"ramp_curve", {"U [m/s]", "dP up [Pa]", "dP down [Pa]", "W/A [Pa]"}, {}};
+  for (std::size_t k = 0; k < up.velocity.size(); ++k) {
+    double dn = NAN;  // the down branch at the same level velocity
+    for (std::size_t m = 0; m < down.velocity.size(); ++m)
+      if (down.velocity[m] == up.velocity[k]) dn = down.pressure_drop[m];
+    curve.rows.push_back({up.velocity[k], up.pressure_drop[k], dn, wa});
+  }
+  r.series.push_back(std::move(curve));
+  r.plots.push_back(
+      {"ramp_curve",
+       "Velocity ramp: bed pressure drop vs superficial velocity",
+       "superficial velocity U [m/s]",
+       "Delta P [Pa]",
+       false,
+       false,
+       {{"ramp_curve", "U [m/s]", "dP up [Pa]", "fluidization (up)", "linespoints"},
+        {"ramp_curve", "U [m/s]", "dP down [Pa]", "defluidization (down)", "linespoints"},
+        {"ramp_curve", "U [m/s]", "W/A [Pa]", "bed weight / area", "lines"}}});
+  // The ramp may end before its last level (end_time): extract only from full branches.
+  const bool complete = gas_.coupler().time() - 1e-9 >= ramp->total_duration();
+  if (!complete) {
+    r.metrics.push_back(
+        info("ramp_complete", 0, "1", "end_time is shorter than the ramp: u_mf not extracted"));
+    return;
+  }
+  try {
+    const auto defl = analysis::extract_defluidization(down);
+    const auto peak = analysis::extract_fluidization_peak(up);
+    r.metrics.push_back(info("u_mf_defluidization", defl.u_ms, "m/s",
+                             "defluidization branch: fixed-bed line meets the plateau (§5)"));
+    r.metrics.push_back(info("u_mf_fluidization_peak", peak.u_peak, "m/s",
+                             "fluidization branch: velocity of the pressure peak"));
+    r.metrics.push_back(info("plateau_over_weight", defl.plateau / wa, "1",
+                             "defluidization plateau Delta P / (W / A)"));
+  } catch (const InputError& e) {
+    // A curve without a fixed-bed part or plateau: say so as a metric, do not fail the run.
+    r.metrics.push_back(
+        info("u_mf_extracted", 0, "1", std::string("u_mf not extracted: ") + e.what()));
+  }
+}
+
+}  // namespace fbvv::sim

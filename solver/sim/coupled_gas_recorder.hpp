@@ -1,0 +1,32 @@
+// Records a coupled gas run for `fbvv run`: the bed pressure drop Delta P(t) at the
+// probe (physics.md §3.3; Kuwagi 2000 Fig. 4a), its mean and fluctuation over the second
+// half of the run against the bed weight per area, the gas solver's iteration counts,
+// and, with a [gas.ramp], the per-level (U, Delta P) curves of both branches and the
+// u_mf of physics.md §5 (solver/analysis/ums_extraction.hpp).
+#pragma once
+#include "results/results.hpp"
+#include "solver/sim/gas_coupling.hpp"
+
+namespace fbvv::sim {
+
+class CoupledGasRecorder {
+ public:
+  CoupledGasRecorder(const io::Case& c, dem::DemSystem& dem);
+  /// One gas step (and its DEM sub-steps); samples Delta P.
+  void step();
+  double last_pressure_drop() const { return last_dp_; }
+  /// Metrics, series and plots of the gas phase.
+  void add_results(results::CaseResult& r) const;
+
+ private:
+  CoupledGas gas_;
+  double end_time_;
+  double probe_interval_;
+  double next_sample_ = 0;
+  double last_dp_ = 0;
+  std::vector<double> times_, dps_;  ///< every gas step (statistics)
+  results::Series series_;           ///< sampled every probe_interval
+  long iterations_ = 0, unconverged_ = 0, steps_ = 0;
+};
+
+}  // namespace fbvv::sim

@@ -1,0 +1,126 @@
+// Coupled gas phase of a case (gas_coupling.hpp).
+#include "solver/sim/gas_coupling.hpp"
+
+#include <fmt/core.h>
+
+#include <numbers>
+
+#include "solver/core/error.hpp"
+#include "solver/coupling/voidage_2d_to_3d.hpp"
+#include "solver/fluid/cut_wall_shear.hpp"
+#include "solver/fluid/geometry_mask.hpp"
+
+namespace fbvv::sim {
+namespace {
+
+/// Layer or slab thickness the gas grid's unit depth stands for [m].
+double coupling_depth(const io::Case& c, const dem::DemSystem& dem) {
+  if (c.gas.depth > 0) return c.gas.depth;
+  if (c.simulation.dimension == 3) return c.domain.max.z() - c.domain.min.z();
+  // 2D layer: the mean particle diameter.
+  const auto& p = dem.particles();
+  if (p.size() == 0) throw InputError("gas.depth: no particles to take the layer thickness from");
+  double sum = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) sum += 2 * p.radius[i];
+  return sum / static_cast<double>(p.size());
+}
+
+}  // namespace
+
+CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas) {
+  const io::GasSettings& g = settings_;
+  grid_ = std::make_unique<fluid::StaggeredGrid>(
+      fluid::GridSpec{g.cells_x, g.cells_y, c.domain.min.x(), c.domain.max.x(), c.domain.min.y(),
+                      c.domain.max.y()});
+  mask_ = std::make_unique<fluid::GeometryMask>(fluid::open_mask(*grid_));
+  bc_.emplace(*grid_);
+  const auto wall = g.side_walls == "no_slip" ? fluid::BoundaryKind::no_slip_wall
+                                              : fluid::BoundaryKind::free_slip_wall;
+  bc_->wall(fluid::Side::west, wall).wall(fluid::Side::east, wall);
+  bc_->pressure_outlet(fluid::Side::north, 0.0);
+  fluid::GasPhysics physics;
+  physics.convection = true;
+  physics.viscous_stress = g.viscous_stress;
+  physics.gravity = g.gravity;
+  physics.gravity_x = c.simulation.gravity.x();
+  physics.gravity_y = c.simulation.gravity.y();
+  physics.cut_walls_no_slip = false;
+  fluid::SimpleSettings simple;  // SIMPLEC, as the coupled verification cases
+  simple.consistent = true;
+  simple.pressure_relaxation = 1.0;
+  simple.velocity_relaxation = 0.9;
+  simple.max_iterations = g.max_iterations;
+  simple.momentum_tolerance = g.tolerance;
+  simple.mass_tolerance = g.tolerance;
+  // The initial inlet: the constant velocity, or the ramp's first level.
+  if (g.ramp.enabled) {
+    ramp_ = coupling::VelocitySchedule::stepped_ramp(g.ramp.levels, g.ramp.settling_time,
+                                                     g.ramp.window);
+    averager_ = std::make_unique<coupling::LevelAverager>(*ramp_);
+  }
+  const double u0 = ramp_ ? ramp_->level_velocity(0) : g.inlet.superficial_velocity;
+  set_inlet(u0);
+  gas_ = std::make_unique<fluid::GasSolver>(*grid_, *mask_, fluid::no_cut_wall_shear(*grid_), *bc_,
+                                            fluid::GasProperties{g.density, g.viscosity}, physics,
+                                            simple);
+  coupling::CouplerSettings cs;
+  cs.dem_substeps = g.dem_substeps;
+  cs.law = coupling::drag_law_from_string(g.drag, "gas.drag");
+  cs.kuwagi = {g.viscosity, g.density, g.switch_voidage};
+  cs.gidaspow.viscosity = g.viscosity;
+  cs.gidaspow.density = g.density;
+  cs.gidaspow.shape_factor = g.shape_factor;
+  cs.gidaspow.drag_scale = g.drag_scale;
+  cs.gidaspow.switch_voidage = g.switch_voidage;
+  cs.pressure_force =
+      coupling::particle_pressure_force_from_string(g.pressure_force, "gas.pressure_force");
+  cs.kernel = coupling::mapping_kernel_from_string(g.mapping, "gas.mapping");
+  cs.voidage.dimension = c.simulation.dimension;
+  depth_ = coupling_depth(c, dem);
+  cs.voidage.depth = depth_;
+  cs.voidage.conversion =
+      coupling::voidage_conversion_from_string(g.voidage_conversion, "gas.voidage_conversion");
+  coupler_ = std::make_unique<coupling::CfdDemCoupler>(*gas_, *mask_, dem, cs);
+  probe_ = std::make_unique<coupling::PressureDropProbe>(*grid_, g.probe_low, g.probe_high);
+  double weight = 0;
+  const auto& p = dem.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) weight += p.mass[i] * c.simulation.gravity.norm();
+  weight_per_area_ = weight / ((c.domain.max.x() - c.domain.min.x()) * depth_);
+  start_time_ = dem.time();
+  level_ = 0;
+}
+
+void CoupledGas::set_inlet(double u) {
+  if (u == inlet_velocity_) return;
+  const auto& g = settings_;
+  if (g.inlet.nozzle_cells.empty()) {
+    bc_->uniform_inlet(fluid::Side::south, u);
+  } else {
+    // The nozzles carry the whole flow of the superficial velocity u.
+    const double jet = fluid::nozzle_jet_speed(*grid_, fluid::Side::south, g.inlet.nozzle_cells, u);
+    bc_->wall(fluid::Side::south, fluid::BoundaryKind::no_slip_wall);
+    bc_->nozzle_inlet(fluid::Side::south, g.inlet.nozzle_cells, jet);
+  }
+  if (gas_) gas_->set_boundary_values(*bc_);
+  inlet_velocity_ = u;
+}
+
+fluid::SimpleReport CoupledGas::step() {
+  const double t = coupler_->time() - start_time_;
+  if (ramp_) {
+    const int k = ramp_->level_at(t);
+    if (k != level_) {
+      level_ = k;
+      set_inlet(ramp_->level_velocity(k));
+    }
+  }
+  const auto report = coupler_->step();
+  if (averager_) averager_->add(t, pressure_drop());
+  return report;
+}
+
+double CoupledGas::pressure_drop() const {
+  return probe_->measure(*mask_, gas_->pressure());
+}
+
+}  // namespace fbvv::sim

@@ -1,0 +1,136 @@
+// Unit tests: a case with a [gas] table runs through run_case (the path `fbvv run`
+// takes; solver/sim/gas_coupling.cpp, coupled_gas_recorder.cpp): the coupled run
+// advances whole gas steps, samples Delta P(t) at the probe interval, computes the bed
+// weight per area from the layer depth, and a complete ramp reports u_mf.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "solver/io/case_file.hpp"
+#include "solver/sim/run_case.hpp"
+
+namespace fbvv::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 2D layer of 40 fixed 1 mm glass spheres (a packed bed) in air, 4 x 12 cells over
+// 8 mm x 24 mm; uniform inlet.
+const std::string kGasCase = R"(name = "gas-bed"
+[simulation]
+dimension = 2
+time_step = 1e-5
+end_time = 0.02
+gravity = [0.0, -9.81]
+[domain]
+min = [0.0, 0.0]
+max = [8e-3, 24e-3]
+[[walls]]
+name = "plate"
+point = [0.0, 0.0]
+normal = [0.0, 1.0]
+[material]
+density = 2500.0
+[contact]
+normal_stiffness = 2000.0
+restitution = 0.9
+friction = 0.3
+[[particles.list]]
+position = [1e-3, 1e-3]
+diameter = 1e-3
+fixed = true
+[gas]
+cells = [4, 12]
+density = 1.2
+viscosity = 1.8e-5
+dem_substeps = 10
+pressure_force = "resolved_gradient"
+[gas.inlet]
+superficial_velocity = 0.2
+[gas.probe]
+y_low = 0.0
+y_high = 24e-3
+interval = 2e-3
+)";
+
+/// kGasCase with a lattice of fixed particles, 8 per row, `rows` rows.
+std::string lattice_case(int rows, const std::string& extra = "") {
+  std::string text = kGasCase;
+  const std::string one =
+      "[[particles.list]]\nposition = [1e-3, 1e-3]\ndiameter = 1e-3\nfixed = true\n";
+  std::string all;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < 8; ++i)
+      all += "[[particles.list]]\nposition = [" + std::to_string(0.5e-3 + i * 1e-3) + ", " +
+             std::to_string(0.5e-3 + j * 1e-3) + "]\ndiameter = 1e-3\nfixed = true\n";
+  text.replace(text.find(one), one.size(), all);
+  return text + extra;
+}
+
+double metric(const results::CaseResult& r, const std::string& name) {
+  for (const auto& m : r.metrics)
+    if (m.name == name) return m.value;
+  ADD_FAILURE() << "no metric " << name;
+  return NAN;
+}
+
+const results::Series* series(const results::CaseResult& r, const std::string& name) {
+  for (const auto& s : r.series)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+results::CaseResult run(const std::string& text, const std::string& tag) {
+  const io::Case c = io::load_case_string(text, "case.toml");
+  const fs::path out = fs::path(::testing::TempDir()) / ("fbvv_gas_" + tag);
+  fs::remove_all(out);
+  RunOptions opt;
+  opt.progress = false;
+  return run_case(c, out, opt);
+}
+
+TEST(GasCoupling, RunAdvancesGasStepsAndSamplesThePressureDrop) {
+  const auto r = run(lattice_case(5), "lattice");
+  EXPECT_EQ(metric(r, "steps"), 2000.0);  // 200 gas steps of 10 DEM steps
+  EXPECT_NEAR(metric(r, "gas_time_step"), 1e-4, 1e-18);
+  EXPECT_EQ(metric(r, "gas_steps_unconverged"), 0.0);
+  // W / A with A = width x layer depth (the mean diameter in 2D).
+  const double m = 2500 * std::numbers::pi / 6 * 1e-9;
+  EXPECT_NEAR(metric(r, "bed_weight_per_area"), 40 * m * 9.81 / (8e-3 * 1e-3), 1e-9);
+  const results::Series* dp = series(r, "pressure_drop");
+  ASSERT_NE(dp, nullptr);
+  EXPECT_EQ(dp->rows.size(), 11u);  // t = 1e-4, then every 2 ms up to 0.02 s
+  // Gas through a fixed bed: a positive, steady pressure drop (the bed does not move).
+  const double last = dp->rows.back()[1];
+  EXPECT_GT(last, 0.0);
+  EXPECT_NEAR(dp->rows[dp->rows.size() - 2][1], last, 1e-3 * last);
+  EXPECT_GT(metric(r, "pressure_drop_std"), -1.0);
+}
+
+TEST(GasCoupling, NoFlowNoPressureDrop) {
+  std::string text = lattice_case(2);
+  text.replace(text.find("superficial_velocity = 0.2"), 26, "superficial_velocity = 0.0");
+  const auto r = run(text, "still");
+  EXPECT_NEAR(metric(r, "mean_pressure_drop"), 0.0, 1e-9);
+}
+
+TEST(GasCoupling, CompleteRampReportsBothBranches) {
+  const std::string ramp =
+      "[gas.ramp]\nlevels = [0.05, 0.1, 0.2, 0.3]\nsettling_time = 1e-3\nwindow = 1e-3\n";
+  std::string text = lattice_case(3, ramp);
+  text.replace(text.find("end_time = 0.02"), 15, "end_time = 0.014");  // 7 levels x 2 ms
+  const auto r = run(text, "ramp");
+  const results::Series* curve = series(r, "ramp_curve");
+  ASSERT_NE(curve, nullptr);
+  EXPECT_EQ(curve->rows.size(), 4u);
+  // A fixed bed never fluidizes: Delta P rises with U on both branches, the same on both.
+  for (std::size_t k = 1; k < curve->rows.size(); ++k)
+    EXPECT_GT(curve->rows[k][1], curve->rows[k - 1][1]);
+  for (const auto& row : curve->rows) EXPECT_NEAR(row[2], row[1], 1e-3 * row[1]);
+}
+
+}  // namespace
+}  // namespace fbvv::sim

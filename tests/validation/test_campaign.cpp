@@ -1,0 +1,104 @@
+// Unit tests: validation campaigns (validation/campaign.cpp, reference_values.cpp):
+// dotted overrides, case generation, and the committed kuwagi2000 campaign — every case
+// of every tier generates a case file that loads and validates, and the reference data
+// reads back with the paper's numbers.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "solver/core/error.hpp"
+#include "solver/io/case_file.hpp"
+#include "validation/campaign.hpp"
+#include "validation/reference_values.hpp"
+
+namespace fbvv::validation {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kSource(FBVV_SOURCE_DIR);
+
+TEST(Campaign, SetDottedCreatesTablesAndReplacesValues) {
+  io::TomlValue doc = io::parse_toml("a = 1\n[b]\nc = 2\n", "doc");
+  set_dotted(doc, "b.c", io::TomlValue(5), "test");
+  set_dotted(doc, "x.y.z", io::TomlValue("s"), "test");
+  EXPECT_EQ(toml::find<int>(doc, "b", "c"), 5);
+  EXPECT_EQ(toml::find<std::string>(doc, "x", "y", "z"), "s");
+  try {
+    set_dotted(doc, "a.q", io::TomlValue(1), "campaign.toml [case c]");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("campaign.toml [case c]"));
+    EXPECT_THAT(e.what(), HasSubstr("a.q"));
+  }
+  EXPECT_THROW(set_dotted(doc, "b..c", io::TomlValue(1), "t"), InputError);
+}
+
+TEST(Campaign, Kuwagi2000EveryTierAndCaseIsAValidCase) {
+  const auto d = load_campaign(kSource / "validation" / "kuwagi2000");
+  EXPECT_EQ(d.name, "kuwagi2000");
+  ASSERT_EQ(d.cases.size(), 4u);
+  std::vector<std::string> tiers;
+  for (const auto& t : d.tiers) tiers.push_back(t.id);
+  EXPECT_EQ(tiers, (std::vector<std::string>{"smoke", "standard", "full"}));
+  for (const auto& t : d.tiers)
+    for (const auto& c : d.cases) {
+      SCOPED_TRACE(t.id + "/" + c.id);
+      const std::string text = case_text(d, t, c);
+      io::Case k;
+      ASSERT_NO_THROW(k = io::load_case_string(text, t.id + "-" + c.id + ".toml"));
+      EXPECT_EQ(k.name, "kuwagi2000-" + t.id + "-" + c.id);
+      EXPECT_TRUE(k.gas.enabled);
+      EXPECT_EQ(k.sintering.enabled, c.id != "control");
+      if (t.id != "smoke") {
+        EXPECT_EQ(k.particles.random->count, 7000u);  // Table 1
+        EXPECT_EQ(k.gas.cells_x, 21);
+        EXPECT_EQ(k.gas.cells_y, 82);
+        EXPECT_EQ(k.gas.inlet.nozzle_cells, (std::vector<int>{3, 10, 17}));
+        EXPECT_EQ(k.sintering.start_time, 0.5);
+      }
+      // The analysis parameters are present.
+      for (const char* p :
+           {"sintering_start", "bubbling_from", "analysis_time", "window", "judge_paper"})
+        EXPECT_TRUE(t.params.count(p)) << p;
+    }
+  const auto& c2 = d.cases[1];
+  const auto k2 = io::load_case_string(case_text(d, d.tier("standard"), c2), "c2.toml");
+  EXPECT_EQ(k2.sintering.roughness, io::SinteringRoughness::three_micro_contacts);
+  EXPECT_EQ(k2.sintering.grain_radius, 10e-6);
+  EXPECT_EQ(k2.simulation.end_time, 1.21);
+  EXPECT_THROW(d.tier("huge"), InputError);
+}
+
+TEST(Campaign, MissingCampaignIsNamed) {
+  try {
+    load_campaign(kSource / "validation" / "no-such-campaign");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no-such-campaign"));
+  }
+}
+
+TEST(ReferenceValues, Kuwagi2000HoldsThePapersNumbers) {
+  const auto r =
+      load_reference_values(kSource / "reference_data" / "kuwagi2000" / "quantities.toml");
+  EXPECT_EQ(r.value("contact_points_total", 0), 7635);
+  EXPECT_EQ(r.value("contact_points_total", 1), 2262);
+  EXPECT_EQ(r.value("contact_points_total", 2), 7883);
+  EXPECT_EQ(r.value("contact_points_physical_only", 1), 580);
+  EXPECT_EQ(r.value("true_agglomerates", 0), 164);
+  EXPECT_EQ(r.value("mean_bonds_per_particle", 2), 1.81);
+  EXPECT_EQ(r.value("analysis_time"), 1.21);
+  // The printed fractions agree with the printed counts to their digits.
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NEAR(r.value("physical_fraction", k),
+                r.value("contact_points_physical_only", k) / r.value("contact_points_total", k),
+                6e-4);
+  EXPECT_THROW(r.value("contact_points_total", 3), InputError);
+  EXPECT_THROW(r.value("nothing"), InputError);
+}
+
+}  // namespace
+}  // namespace fbvv::validation

@@ -1,0 +1,250 @@
+// Campaign definitions, case generation and the resumable runner (campaign.hpp).
+#include "validation/campaign.hpp"
+
+#include <fmt/core.h>
+
+#include <omp.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "solver/core/error.hpp"
+#include "solver/io/case_file.hpp"
+#include "solver/sim/progress.hpp"
+#include "solver/sim/run_case.hpp"
+
+namespace fbvv::validation {
+namespace fs = std::filesystem;
+namespace {
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot open file", p.string()));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The table of "dotted.key" = value overrides at `key` of `t` (empty when absent).
+io::TomlValue read_overrides(io::TableReader& t, std::string_view key) {
+  const io::TomlValue* v = t.find(key);
+  if (v == nullptr) return io::TomlValue(toml::table{});
+  if (!v->is_table())
+    t.fail(key, "expected a table of \"dotted.key\" = value overrides of the base case");
+  return *v;
+}
+
+std::map<std::string, double> read_params(io::TableReader& t) {
+  std::map<std::string, double> out;
+  const io::TomlValue* v = t.find("params");
+  if (v == nullptr) return out;
+  if (!v->is_table()) t.fail("params", "expected a table of numbers");
+  for (const auto& [k, x] : v->as_table()) {
+    if (!x.is_integer() && !x.is_floating())
+      t.fail_at(x, t.key_path("params") + "." + k,
+                "expected a number, found " + io::describe_value(x));
+    out[k] = x.is_integer() ? static_cast<double>(x.as_integer()) : x.as_floating();
+  }
+  return out;
+}
+
+/// A case result is complete if its metrics.json reads back and was made from the
+/// same case text (its provenance carries the text's hash) by the same build (commit,
+/// "-dirty" marked): results of other code are run again.
+bool complete(const fs::path& dir, const std::string& sha) {
+  std::error_code ec;
+  if (!fs::exists(dir / "metrics.json", ec)) return false;
+  try {
+    const auto p = results::read_case_result(dir).provenance;
+    return p.case_sha256 == sha && p.git_commit == results::current_provenance("", 1).git_commit;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+const CampaignTier& CampaignDefinition::tier(const std::string& id) const {
+  for (const auto& t : tiers)
+    if (t.id == id) return t;
+  std::string known;
+  for (const auto& t : tiers) known += (known.empty() ? "" : ", ") + t.id;
+  throw InputError(fmt::format("campaign {}: unknown tier '{}'; allowed: {}", name, id, known));
+}
+
+double AnalysisInput::param(const std::string& key) const {
+  const auto it = tier->params.find(key);
+  if (it == tier->params.end())
+    throw InputError(fmt::format("campaign {}: tier '{}' lacks params.{} in campaign.toml",
+                                 campaign->name, tier->id, key));
+  return it->second;
+}
+
+CampaignDefinition load_campaign(const fs::path& folder) {
+  const fs::path file = folder / "campaign.toml";
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    throw InputError(fmt::format("{}: no such campaign definition", file.string()));
+  const std::string text = read_file(file);
+  const io::TomlValue doc = io::parse_toml(text, file.string());
+  io::SourceMap sources(file.string());
+  io::TableReader root(doc, "", sources);
+  CampaignDefinition d;
+  d.folder = folder;
+  d.name = root.required_string("name", "the campaign name");
+  d.title = root.required_string("title", "one line saying what the campaign reproduces");
+  d.base_case = folder / root.required_string(
+                             "base_case", "the base case file, relative to the campaign folder");
+  if (!fs::exists(d.base_case, ec))
+    root.fail("base_case", "names no file: " + d.base_case.string());
+  for (auto& c : root.table_array("case")) {
+    CampaignCase cc;
+    cc.id = c.required_string("id", "the case id");
+    cc.title = c.required_string("title", "one line");
+    cc.overrides = read_overrides(c, "set");
+    c.finish();
+    d.cases.push_back(std::move(cc));
+  }
+  for (auto& t : root.table_array("tier")) {
+    CampaignTier ct;
+    ct.id = t.required_string("id", "the tier id (smoke, standard, full)");
+    ct.description = t.required_string("description", "what the tier reduces");
+    ct.overrides = read_overrides(t, "set");
+    ct.params = read_params(t);
+    t.finish();
+    d.tiers.push_back(std::move(ct));
+  }
+  if (d.cases.empty()) root.missing("case", "at least one [[case]]");
+  if (d.tiers.empty()) root.missing("tier", "at least one [[tier]]");
+  root.finish();
+  return d;
+}
+
+void set_dotted(io::TomlValue& doc, const std::string& dotted_key, const io::TomlValue& value,
+                const std::string& origin) {
+  io::TomlValue* node = &doc;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = dotted_key.find('.', start);
+    const std::string part = dotted_key.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (part.empty())
+      throw InputError(fmt::format("{}: override key '{}' has an empty part", origin, dotted_key));
+    if (!node->is_table())
+      throw InputError(
+          fmt::format("{}: override key '{}': '{}' lies under a value that is not a "
+                      "table",
+                      origin, dotted_key, part));
+    auto& table = node->as_table();
+    if (dot == std::string::npos) {
+      table[part] = value;
+      return;
+    }
+    if (table.find(part) == table.end()) table[part] = io::TomlValue(toml::table{});
+    node = &table[part];
+    start = dot + 1;
+  }
+}
+
+std::string case_text(const CampaignDefinition& d, const CampaignTier& tier,
+                      const CampaignCase& c) {
+  const std::string base = read_file(d.base_case);
+  io::TomlValue doc = io::parse_toml(base, d.base_case.string());
+  const std::string where = (d.folder / "campaign.toml").string();
+  for (const auto& [k, v] : tier.overrides.as_table())
+    set_dotted(doc, k, v, where + " [tier " + tier.id + "]");
+  for (const auto& [k, v] : c.overrides.as_table())
+    set_dotted(doc, k, v, where + " [case " + c.id + "]");
+  set_dotted(doc, "name", io::TomlValue(d.name + "-" + tier.id + "-" + c.id), where);
+  std::ostringstream out;
+  out << "# Generated by fbvv validate from " << d.base_case.string() << " with the overrides of\n"
+      << "# tier '" << tier.id << "' and case '" << c.id << "' (" << where << ").\n"
+      << toml::format(doc);
+  return out.str();
+}
+
+CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tier_id,
+                             const CampaignRunOptions& options) {
+  const CampaignTier& tier = d.tier(tier_id);
+  const auto& registry = analyses();
+  const auto analysis = registry.find(d.name);
+  if (analysis == registry.end())
+    throw InputError(fmt::format("campaign {}: no analysis is registered under this name", d.name));
+  const fs::path root = options.output / tier.id;
+  fs::create_directories(root);
+  // Load (validate) every case first: bad overrides fail before hours of running.
+  struct Planned {
+    const CampaignCase* c;
+    io::Case loaded;
+    fs::path file, dir;
+    std::string sha;
+  };
+  std::vector<Planned> plan;
+  for (const auto& c : d.cases) {
+    const std::string text = case_text(d, tier, c);
+    const fs::path file = root / (c.id + ".toml");
+    {
+      std::ofstream out(file, std::ios::binary);
+      out << text;
+      if (!out) throw InputError(fmt::format("{}: cannot write the generated case", file.string()));
+    }
+    plan.push_back({&c, io::load_case_file(file), file, root / c.id, results::sha256_hex(text)});
+  }
+  CampaignOutcome outcome;
+  AnalysisInput input;
+  input.campaign = &d;
+  input.tier = &tier;
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    Planned& p = plan[k];
+    if (!options.rerun && complete(p.dir, p.sha)) {
+      ++outcome.cases_skipped;
+      if (options.progress)
+        fmt::print(stderr, "{} {} [{}/{}] {}: complete, skipped\n", d.name, tier.id, k + 1,
+                   plan.size(), p.c->id);
+    } else {
+      if (options.progress)
+        fmt::print(stderr, "{} {} [{}/{}] {}: {}\n", d.name, tier.id, k + 1, plan.size(), p.c->id,
+                   p.c->title);
+      sim::RunOptions ro;
+      ro.progress = options.progress;
+      ro.suite = "validation/" + d.name + "/" + tier.id;
+      ro.case_id = p.c->id;
+      const auto r = sim::run_case(p.loaded, p.dir, ro);
+      outcome.case_wall_times.emplace_back(p.c->id, r.wall_time_s);
+      ++outcome.cases_run;
+    }
+    input.runs[p.c->id] = results::read_case_result(p.dir);
+    input.run_dirs[p.c->id] = p.dir;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  results::CaseResult r = analysis->second(input);
+  r.suite = "validation/" + d.name;
+  r.case_id = tier.id;
+  std::string hashes;
+  for (const auto& p : plan) hashes += p.sha;
+  r.provenance = results::current_provenance(results::sha256_hex(hashes), omp_get_max_threads());
+  double total = 0;
+  for (const auto& [id, run] : input.runs) total += run.wall_time_s;
+  r.wall_time_s =
+      total + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  results::write_case_result(r, root / "campaign");
+  outcome.result = std::move(r);
+  return outcome;
+}
+
+namespace {
+std::map<std::string, AnalysisFunction>& registry() {
+  static std::map<std::string, AnalysisFunction> m;
+  return m;
+}
+}  // namespace
+
+const std::map<std::string, AnalysisFunction>& analyses() {
+  return registry();
+}
+
+AnalysisRegistrar::AnalysisRegistrar(const std::string& name, AnalysisFunction f) {
+  registry()[name] = std::move(f);
+}
+
+}  // namespace fbvv::validation

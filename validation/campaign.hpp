@@ -1,0 +1,94 @@
+// Validation campaigns (docs/validation.md): a campaign is a folder
+// validation/<name>/ with a campaign.toml that names a base case file, the cases (each
+// a set of overrides of the base case's keys) and the tiers (smoke, standard, full:
+// overrides that reduce the cost, plus the analysis parameters of the tier). Running a
+// campaign runs every case of a tier through run_case (skipping cases whose results
+// are complete for the same case text, so an interrupted campaign resumes), then the
+// campaign's analysis, registered in C++ with FBVV_VALIDATION_CAMPAIGN, turns the runs
+// into metrics against the paper with verdicts.
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "results/results.hpp"
+#include "solver/io/toml_reader.hpp"
+
+namespace fbvv::validation {
+
+struct CampaignCase {
+  std::string id, title;
+  io::TomlValue overrides;  ///< table of "dotted.key" = value
+};
+
+struct CampaignTier {
+  std::string id, description;
+  io::TomlValue overrides;
+  std::map<std::string, double> params;  ///< analysis parameters of the tier
+};
+
+struct CampaignDefinition {
+  std::string name, title;
+  std::filesystem::path folder;
+  std::filesystem::path base_case;
+  std::vector<CampaignCase> cases;
+  std::vector<CampaignTier> tiers;
+  const CampaignTier& tier(const std::string& id) const;  ///< InputError if unknown
+};
+
+/// Reads <folder>/campaign.toml (InputError naming the key and line).
+CampaignDefinition load_campaign(const std::filesystem::path& folder);
+
+/// The case file of one case of one tier: the base case with the tier's, then the
+/// case's overrides applied; "name" is set to <campaign>-<tier>-<case>.
+std::string case_text(const CampaignDefinition& d, const CampaignTier& tier, const CampaignCase& c);
+
+/// Sets `dotted_key` (e.g. "particles.random.count") in a TOML document, creating
+/// tables on the way; InputError if a non-table value lies on the path.
+void set_dotted(io::TomlValue& doc, const std::string& dotted_key, const io::TomlValue& value,
+                const std::string& origin);
+
+struct AnalysisInput {
+  const CampaignDefinition* campaign = nullptr;
+  const CampaignTier* tier = nullptr;
+  std::map<std::string, results::CaseResult> runs;  ///< by case id
+  std::map<std::string, std::filesystem::path> run_dirs;
+  double param(const std::string& key) const;  ///< tier parameter; InputError if absent
+};
+
+/// Fills title, description, metrics, series and plots; the runner stamps the rest.
+using AnalysisFunction = std::function<results::CaseResult(const AnalysisInput&)>;
+
+struct CampaignRunOptions {
+  std::filesystem::path output;  ///< results root: <output>/<tier>/<case>/, .../campaign/
+  bool progress = true;
+  bool rerun = false;  ///< run every case again even if complete
+};
+
+struct CampaignOutcome {
+  results::CaseResult result;
+  int cases_run = 0, cases_skipped = 0;
+  std::vector<std::pair<std::string, double>> case_wall_times;  ///< of the cases run now
+};
+
+/// Runs the tier's cases that are not complete, then the analysis.
+CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tier,
+                             const CampaignRunOptions& options);
+
+/// Registered analyses by campaign name.
+const std::map<std::string, AnalysisFunction>& analyses();
+
+struct AnalysisRegistrar {
+  AnalysisRegistrar(const std::string& name, AnalysisFunction f);
+};
+
+}  // namespace fbvv::validation
+
+#define FBVV_VALIDATION_CAT2(a, b) a##b
+#define FBVV_VALIDATION_CAT(a, b) FBVV_VALIDATION_CAT2(a, b)
+/// FBVV_VALIDATION_CAMPAIGN("kuwagi2000", analyse_fn);
+#define FBVV_VALIDATION_CAMPAIGN(name, fn)                                               \
+  static const ::fbvv::validation::AnalysisRegistrar FBVV_VALIDATION_CAT(fbvv_campaign_, \
+                                                                         __LINE__)(name, fn)
