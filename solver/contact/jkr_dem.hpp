@@ -24,6 +24,7 @@
 #include <cmath>
 
 #include "solver/contact/contact_geometry.hpp"
+#include "solver/contact/coulomb_limit.hpp"
 #include "solver/contact/damping.hpp"
 #include "solver/contact/jkr.hpp"
 #include "solver/contact/parameter_check.hpp"
@@ -89,13 +90,8 @@ class JkrDem {
     const Vec3 vt = g.relative_velocity - vn * n;
     advance_tangential_spring(tangential_spring, g, dt);
     Vec3 ft = -s_t * tangential_spring - eta_t * vt;
-    const double cap = p_.friction * std::abs(out.normal_force);
-    const double ft_norm = ft.norm();
-    if (ft_norm > cap) {  // Coulomb slip: force capped, spring truncated to the cap
-      out.sliding = true;
-      ft *= cap / ft_norm;
-      if (s_t > 0) tangential_spring = -ft / s_t;
-    }
+    out.sliding =
+        apply_coulomb_limit(ft, tangential_spring, s_t, p_.friction * std::abs(out.normal_force));
     out.tangential_force = ft;
     out.force = -out.normal_force * n + ft;
     return out;

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "solver/contact/contact_geometry.hpp"
+#include "solver/contact/coulomb_limit.hpp"
 #include "solver/contact/damping.hpp"
 
 namespace fbvv::contact {
@@ -48,13 +49,8 @@ class LinearSpringDashpot {
     const Vec3 vt = g.relative_velocity - vn * n;
     advance_tangential_spring(tangential_spring, g, dt);
     Vec3 ft = -p_.tangential_stiffness * tangential_spring - tangential_damping(g) * vt;
-    const double cap = p_.friction * std::abs(out.normal_force);
-    const double ft_norm = ft.norm();
-    if (ft_norm > cap) {  // Coulomb slip: force capped, spring truncated to the cap
-      out.sliding = true;
-      ft *= cap / ft_norm;
-      if (p_.tangential_stiffness > 0) tangential_spring = -ft / p_.tangential_stiffness;
-    }
+    out.sliding = apply_coulomb_limit(ft, tangential_spring, p_.tangential_stiffness,
+                                      p_.friction * std::abs(out.normal_force));
     out.tangential_force = ft;
     out.force = -out.normal_force * n + ft;
     return out;

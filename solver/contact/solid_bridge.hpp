@@ -20,6 +20,7 @@
 #include <cmath>
 
 #include "solver/contact/contact_geometry.hpp"
+#include "solver/contact/coulomb_limit.hpp"
 #include "solver/contact/hertz_mindlin.hpp"
 #include "solver/contact/iron_surface_diffusivity.hpp"
 #include "solver/contact/kuczynski_neck_growth.hpp"
@@ -255,13 +256,8 @@ class SolidBridge {
     }
 
     // Unbonded physical contact: the linear spring–dashpot with its Coulomb cap.
-    const double cap = sp.friction * std::abs(fn);
-    const double ft_norm = ft.norm();
-    if (ft_norm > cap) {
-      out.contact.sliding = true;
-      ft *= cap / ft_norm;
-      if (sp.tangential_stiffness > 0) tangential_spring = -ft / sp.tangential_stiffness;
-    }
+    out.contact.sliding = apply_coulomb_limit(ft, tangential_spring, sp.tangential_stiffness,
+                                              sp.friction * std::abs(fn));
     out.contact.normal_force = fn;
     out.contact.tangential_force = ft;
     out.contact.force = -fn * n + ft;
