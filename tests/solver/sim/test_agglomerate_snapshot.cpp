@@ -301,7 +301,9 @@ TEST(AgglomerateSnapshot, RunCaseWritesConsistentAgglomerateSeries) {
     double count = 0;
     for (std::size_t k = 0; k < d->rows.size(); ++k) {
       count += d->rows[k][1];
-      if (k > 0) EXPECT_LE(d->rows[k][3], d->rows[k - 1][3]);
+      if (k > 0) {
+        EXPECT_LE(d->rows[k][3], d->rows[k - 1][3]);
+      }
     }
     const double expected = std::string(name) == "true_agglomerate_sizes" ? last[4] : last[5];
     EXPECT_EQ(count, expected);
