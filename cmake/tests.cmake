@@ -32,13 +32,19 @@ if(FBVV_BUILD_TESTS)
   endforeach()
 endif()
 
+# Sanitized builds run ~10x slower: the coupled beds need longer than 300 s there.
+if(FBVV_SANITIZE)
+  set(FBVV_CASE_TIMEOUT 3600)
+else()
+  set(FBVV_CASE_TIMEOUT 300)
+endif()
 file(GLOB FBVV_VERIFICATION_CASES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/cases/*.cpp)
 foreach(src IN LISTS FBVV_VERIFICATION_CASES)
   get_filename_component(stem ${src} NAME_WE)
   string(REPLACE "_" "-" case_id ${stem})
   add_test(NAME verification.${case_id}
            COMMAND fbvv verify --only ${case_id} -o ${CMAKE_BINARY_DIR}/results/verification)
-  set_tests_properties(verification.${case_id} PROPERTIES LABELS verification TIMEOUT 300)
+  set_tests_properties(verification.${case_id} PROPERTIES LABELS verification TIMEOUT ${FBVV_CASE_TIMEOUT})
 endforeach()
 
 # Validation campaigns: the smoke tier of each, labelled `validation`, run and gated
@@ -52,5 +58,5 @@ foreach(file IN LISTS FBVV_CAMPAIGN_FILES)
   add_test(NAME validation.${name}.smoke
            COMMAND sh -c "\"$0\" validate ${name} --tier smoke --rerun -q -o ${_out} && \"$0\" gate --baseline ${CMAKE_SOURCE_DIR}/validation/baselines/${name}-smoke.json --acceptance ${dir}/acceptance.toml -i ${_out}/${name}/smoke/campaign"
                    $<TARGET_FILE:fbvv>)
-  set_tests_properties(validation.${name}.smoke PROPERTIES LABELS validation TIMEOUT 900)
+  set_tests_properties(validation.${name}.smoke PROPERTIES LABELS validation TIMEOUT ${FBVV_CASE_TIMEOUT})
 endforeach()
