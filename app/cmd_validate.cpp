@@ -4,6 +4,8 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "results/results.hpp"
@@ -21,6 +23,8 @@ struct ValidateOptions {
   bool quiet = false;
   bool rerun = false;
   bool list = false;
+  bool any_build = false;
+  std::vector<std::string> cases;
 };
 
 int run_validate(const ValidateOptions& o) {
@@ -44,13 +48,24 @@ int run_validate(const ValidateOptions& o) {
   ro.output = fs::path(o.output) / d.name;
   ro.progress = !o.quiet;
   ro.rerun = o.rerun;
+  ro.only_cases = o.cases;
+  ro.any_build = o.any_build;
   const auto outcome = validation::run_campaign(d, o.tier, ro);
+  for (const auto& [id, secs] : outcome.case_wall_times)
+    fmt::print("   case {} ran in {:.1f} s\n", id, secs);
+  if (!outcome.analysed()) {
+    std::string pending;
+    for (const auto& id : outcome.pending) pending += (pending.empty() ? "" : ", ") + id;
+    fmt::print(
+        "{} tier {}: {} case(s) run, {} skipped as complete; not analysed: case(s) {} not yet "
+        "complete (run them, e.g. `--case ID` in another process, then this again)\n",
+        d.name, o.tier, outcome.cases_run, outcome.cases_skipped, pending);
+    return exit_ok;
+  }
   const auto& r = outcome.result;
   print_case_result(r);
   int failed = 0;
   for (const auto& m : r.metrics) failed += m.verdict() == results::Verdict::fail;
-  for (const auto& [id, secs] : outcome.case_wall_times)
-    fmt::print("   case {} ran in {:.1f} s\n", id, secs);
   fmt::print(
       "{} tier {}: {} case(s) run, {} skipped as complete; {} check(s) failed; results in {}\n",
       d.name, o.tier, outcome.cases_run, outcome.cases_skipped, failed,
@@ -78,6 +93,12 @@ CommandBody register_validate(CLI::App& app) {
   sub->add_flag("-q,--quiet", opts->quiet, "no progress lines");
   sub->add_flag("--rerun", opts->rerun, "run every case again, even if complete");
   sub->add_flag("--list", opts->list, "list the campaigns and their tiers and exit");
+  sub->add_option("--case", opts->cases,
+                  "run only this case (repeatable); the analysis waits until every case of "
+                  "the tier is complete, so processes can share a tier");
+  sub->add_flag("--any-build", opts->any_build,
+                "count a case as complete whatever build made it (same case text): "
+                "re-analyse existing runs with new analysis code");
   return [opts] { return run_validate(*opts); };
 }
 

@@ -4,7 +4,9 @@
 #include <fmt/core.h>
 
 #include <omp.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -51,13 +53,14 @@ std::map<std::string, double> read_params(io::TableReader& t) {
 
 /// A case result is complete if its metrics.json reads back and was made from the
 /// same case text (its provenance carries the text's hash) by the same build (commit,
-/// "-dirty" marked): results of other code are run again.
-bool complete(const fs::path& dir, const std::string& sha) {
+/// "-dirty" marked), unless any build is accepted: results of other code run again.
+bool complete(const fs::path& dir, const std::string& sha, bool any_build) {
   std::error_code ec;
   if (!fs::exists(dir / "metrics.json", ec)) return false;
   try {
     const auto p = results::read_case_result(dir).provenance;
-    return p.case_sha256 == sha && p.git_commit == results::current_provenance("", 1).git_commit;
+    return p.case_sha256 == sha &&
+           (any_build || p.git_commit == results::current_provenance("", 1).git_commit);
   } catch (const std::exception&) {
     return false;
   }
@@ -172,6 +175,21 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
     throw InputError(fmt::format("campaign {}: no analysis is registered under this name", d.name));
   const fs::path root = options.output / tier.id;
   fs::create_directories(root);
+  for (const auto& id : options.only_cases) {
+    bool known = false;
+    for (const auto& c : d.cases) known = known || c.id == id;
+    if (!known) {
+      std::string allowed;
+      for (const auto& c : d.cases) allowed += (allowed.empty() ? "" : ", ") + c.id;
+      throw InputError(
+          fmt::format("campaign {}: unknown case '{}'; allowed: {}", d.name, id, allowed));
+    }
+  }
+  const auto selected = [&](const std::string& id) {
+    return options.only_cases.empty() ||
+           std::find(options.only_cases.begin(), options.only_cases.end(), id) !=
+               options.only_cases.end();
+  };
   // Load (validate) every case first: bad overrides fail before hours of running.
   struct Planned {
     const CampaignCase* c;
@@ -184,9 +202,15 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
     const std::string text = case_text(d, tier, c);
     const fs::path file = root / (c.id + ".toml");
     {
-      std::ofstream out(file, std::ios::binary);
-      out << text;
-      if (!out) throw InputError(fmt::format("{}: cannot write the generated case", file.string()));
+      // Written aside and renamed: processes sharing the tier never read a half file.
+      const fs::path aside = root / fmt::format(".{}.toml.{}", c.id, ::getpid());
+      {
+        std::ofstream out(aside, std::ios::binary);
+        out << text;
+        if (!out)
+          throw InputError(fmt::format("{}: cannot write the generated case", aside.string()));
+      }
+      fs::rename(aside, file);
     }
     plan.push_back({&c, io::load_case_file(file), file, root / c.id, results::sha256_hex(text)});
   }
@@ -196,7 +220,10 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
   input.tier = &tier;
   for (std::size_t k = 0; k < plan.size(); ++k) {
     Planned& p = plan[k];
-    if (!options.rerun && complete(p.dir, p.sha)) {
+    const bool done = complete(p.dir, p.sha, options.any_build);
+    if (!selected(p.c->id)) {
+      if (!done) outcome.pending.push_back(p.c->id);
+    } else if (!options.rerun && done) {
       ++outcome.cases_skipped;
       if (options.progress)
         fmt::print(stderr, "{} {} [{}/{}] {}: complete, skipped\n", d.name, tier.id, k + 1,
@@ -213,6 +240,9 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
       outcome.case_wall_times.emplace_back(p.c->id, r.wall_time_s);
       ++outcome.cases_run;
     }
+  }
+  if (!outcome.analysed()) return outcome;
+  for (const auto& p : plan) {
     input.runs[p.c->id] = results::read_case_result(p.dir);
     input.run_dirs[p.c->id] = p.dir;
   }

@@ -65,15 +65,24 @@ struct CampaignRunOptions {
   std::filesystem::path output;  ///< results root: <output>/<tier>/<case>/, .../campaign/
   bool progress = true;
   bool rerun = false;  ///< run every case again even if complete
+  /// Run only these case ids (empty: all). The analysis runs only once every case of
+  /// the tier is complete, so several processes can share a tier's cases.
+  std::vector<std::string> only_cases;
+  /// Reuse a complete result of the same case text whatever build made it (its
+  /// provenance still names that build); default: results of other builds run again.
+  bool any_build = false;
 };
 
 struct CampaignOutcome {
   results::CaseResult result;
   int cases_run = 0, cases_skipped = 0;
   std::vector<std::pair<std::string, double>> case_wall_times;  ///< of the cases run now
+  std::vector<std::string> pending;  ///< cases neither complete nor run now: no analysis
+  bool analysed() const { return pending.empty(); }
 };
 
-/// Runs the tier's cases that are not complete, then the analysis.
+/// Runs the tier's (selected) cases that are not complete, then, if every case is
+/// complete, the analysis (else `pending` names the missing cases).
 CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tier,
                              const CampaignRunOptions& options);
 

@@ -307,6 +307,11 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
   }
   if (gas) gas->add_results(r);
   results::write_case_result(r, out_dir);
+  if (agglomerates) {  // the report bed for ParaView, coloured by true agglomerate
+    report_bed.label = true_agglomerate_labels(report_aggl);
+    report_bed.label_name = "true_agglomerate";
+    io::write_vtk_snapshot(report_bed, out_dir / "bed_report.vtk");
+  }
   if (snapshots) {
     fs::remove_all(out_dir / "snapshots");
     fs::rename(snap_stage, out_dir / "snapshots");
