@@ -43,6 +43,9 @@ int main(int argc, char** argv) {
   } catch (const fbvv::InputError& e) {
     fmt::print(stderr, "fbvv: error: {}\n", e.what());
     return exit_bad_input;
+  } catch (const fbvv::NumericalError& e) {
+    fmt::print(stderr, "fbvv: numerical failure: {}\n", e.what());
+    return exit_failed;
   } catch (const std::exception& e) {
     fmt::print(stderr, "fbvv: internal error: {}\n", e.what());
     return exit_failed;

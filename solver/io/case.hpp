@@ -193,6 +193,7 @@ struct GasSettings {
   double viscosity = 0;                  ///< mu [Pa s] > 0
   bool viscous_stress = false;           ///< div(eps tau) (Kuwagi: off)
   bool gravity = false;                  ///< eps rho_g g (Kuwagi: off)
+  std::string convection = "upwind";     ///< upwind | central (deferred correction)
   std::string side_walls = "free_slip";  ///< free_slip | no_slip
   std::string drag = "kuwagi";           ///< kuwagi | gidaspow
   double switch_voidage = 0.8;           ///< dense/dilute switch, (0, 1]

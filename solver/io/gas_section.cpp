@@ -106,6 +106,7 @@ GasSettings read_gas(TableReader t, const Case& c) {
                          "gas viscosity mu [Pa s]");
   g.viscous_stress = t.boolean("viscous_stress").value_or(g.viscous_stress);
   g.gravity = t.boolean("gravity").value_or(g.gravity);
+  g.convection = t.choice("convection", {"upwind", "central"}, g.convection);
   g.side_walls = t.choice("side_walls", {"free_slip", "no_slip"}, g.side_walls);
   g.drag = t.choice("drag", {"kuwagi", "gidaspow"}, g.drag);
   g.switch_voidage = t.number("switch_voidage").value_or(g.switch_voidage);

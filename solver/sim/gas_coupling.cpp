@@ -40,6 +40,8 @@ CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas
   bc_->pressure_outlet(fluid::Side::north, 0.0);
   fluid::GasPhysics physics;
   physics.convection = true;
+  physics.scheme = g.convection == "central" ? fluid::ConvectionScheme::central
+                                             : fluid::ConvectionScheme::upwind;
   physics.viscous_stress = g.viscous_stress;
   physics.gravity = g.gravity;
   physics.gravity_x = c.simulation.gravity.x();
@@ -114,7 +116,15 @@ fluid::SimpleReport CoupledGas::step() {
       set_inlet(ramp_->level_velocity(k));
     }
   }
-  const auto report = coupler_->step();
+  fluid::SimpleReport report;
+  try {
+    report = coupler_->step();
+  } catch (const NumericalError& e) {
+    throw NumericalError(
+        fmt::format("coupled gas step at t = {:.6g} s: {} (the gas diverged; a shorter gas step, "
+                    "gas.dem_substeps, or gas.convection = \"upwind\" damps it)",
+                    coupler_->time(), e.what()));
+  }
   if (averager_) averager_->add(t, pressure_drop());
   return report;
 }

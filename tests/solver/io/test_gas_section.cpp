@@ -50,6 +50,7 @@ TEST(GasSection, TableParsesWithDefaults) {
   // Defaults: Kuwagi's switches and drag.
   EXPECT_FALSE(g.viscous_stress);
   EXPECT_FALSE(g.gravity);
+  EXPECT_EQ(g.convection, "upwind");
   EXPECT_EQ(g.drag, "kuwagi");
   EXPECT_EQ(g.pressure_force, "k30_effective_buoyancy");
   EXPECT_EQ(g.mapping, "cell_centre");
@@ -119,6 +120,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadGas{"one-cell grid", "cells = [10, 20]", "cells = [1, 20]", "gas.cells", "nx >= 2"},
         BadGas{"fractional cells", "cells = [10, 20]", "cells = [10.5, 20]", "gas.cells",
                "integers"},
+        BadGas{"unknown convection scheme", "dem_substeps = 20", "convection = \"quick\"",
+               "gas.convection", "central"},
         BadGas{"unknown drag law", "dem_substeps = 20", "drag = \"stokes\"", "gas.drag",
                "gidaspow"},
         BadGas{"Gidaspow key with Kuwagi drag", "dem_substeps = 20", "shape_factor = 0.8",
