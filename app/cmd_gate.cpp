@@ -24,8 +24,9 @@ struct GateOptions {
   bool force = false;
 };
 
-int update_baseline(const GateOptions& o, const std::vector<results::CaseResult>& candidate) {
-  const auto blockers = report::baseline_blockers(candidate);
+int update_baseline(const GateOptions& o, const std::vector<results::CaseResult>& candidate,
+                    const report::Acceptance& acceptance) {
+  const auto blockers = report::baseline_blockers(candidate, acceptance);
   if (!blockers.empty()) {
     fmt::print("{} metric(s) of the candidate fail:\n", blockers.size());
     for (const auto& b : blockers) fmt::print("  {}\n", b);
@@ -63,7 +64,8 @@ CommandBody register_gate(CLI::App& app) {
   sub->add_option("-i,--input", o->results_dir, "results folder of the candidate")
       ->capture_default_str();
   sub->add_option("--acceptance", o->acceptance,
-                  "acceptance file (TOML): tolerances and ignore rules per metric pattern; "
+                  "acceptance file (TOML): tolerances, ignore and known-disagreement rules per "
+                  "metric pattern; "
                   "default tol_rel = 1e-6, tol_abs = 0");
   sub->add_flag("--update-baseline", o->update_baseline,
                 "write the candidate as the new baseline (atomically) and print the diff");
@@ -75,7 +77,7 @@ CommandBody register_gate(CLI::App& app) {
     const report::Acceptance acceptance =
         o->acceptance.empty() ? report::Acceptance{} : report::read_acceptance(o->acceptance);
     const auto candidate = report::load_candidate(o->results_dir);
-    if (o->update_baseline) return update_baseline(*o, candidate);
+    if (o->update_baseline) return update_baseline(*o, candidate, acceptance);
     const report::Baseline baseline = report::read_baseline(o->baseline);
     fmt::print("gate: {} against baseline {} (created {})\n",
                report::terminal_safe(o->results_dir.string()),

@@ -67,6 +67,7 @@ ResolvedTolerance Acceptance::resolve(const std::string& key) const {
     if (rule.tol_abs) r.tol_abs = *rule.tol_abs;
     if (rule.tol_rel) r.tol_rel = *rule.tol_rel;
     r.ignore = rule.ignore;
+    r.known_disagreement = rule.known_disagreement;
     r.note = rule.note;
     r.source = "rule " + std::to_string(i + 1) + " (" + rule.pattern + ")";
     break;
@@ -101,7 +102,8 @@ Acceptance parse_acceptance(const std::string& text, const std::string& name) {
         const Value& r = rules.as_array()[i];
         const std::string where = "[[rule]] number " + std::to_string(i + 1);
         if (!r.is_table()) fail_at(where + " must be a table", r, "here");
-        only_keys(r, where, {"pattern", "tol_abs", "tol_rel", "ignore", "note"});
+        only_keys(r, where,
+                  {"pattern", "tol_abs", "tol_rel", "ignore", "known_disagreement", "note"});
         AcceptanceRule rule;
         if (!r.contains("pattern")) fail_at(where + " needs a key 'pattern'", r, "this rule");
         const Value& p = r.at("pattern");
@@ -121,8 +123,21 @@ Acceptance parse_acceptance(const std::string& text, const std::string& name) {
           if (!n.is_string()) fail_at("key 'note' in " + where + " must be a string", n, "here");
           rule.note = n.as_string().str;
         }
-        if (!rule.ignore && !rule.tol_abs && !rule.tol_rel)
-          fail_at(where + " sets nothing: give tol_abs, tol_rel or ignore = true", r, "this rule");
+        if (r.contains("known_disagreement")) {
+          const Value& k = r.at("known_disagreement");
+          if (!k.is_boolean())
+            fail_at("key 'known_disagreement' in " + where + " must be true or false", k, "here");
+          rule.known_disagreement = k.as_boolean();
+          if (rule.known_disagreement && rule.note.empty())
+            fail_at(
+                where + ": known_disagreement = true needs a 'note' saying what disagrees and why",
+                r, "this rule");
+        }
+        if (!rule.ignore && !rule.known_disagreement && !rule.tol_abs && !rule.tol_rel)
+          fail_at(where +
+                      " sets nothing: give tol_abs, tol_rel, ignore = true or known_disagreement = "
+                      "true",
+                  r, "this rule");
         a.rules.push_back(std::move(rule));
       }
     }

@@ -16,6 +16,10 @@ struct AcceptanceRule {
   std::optional<double> tol_rel;
   bool ignore = false;
   std::string note;
+  /// The metric fails its own check against the paper in the committed model (an
+  /// acknowledged disagreement, `note` says which): the gate reports such a failure as
+  /// "known" and still bounds the drift from the baseline. Needs a note.
+  bool known_disagreement = false;
 };
 
 /// The tolerance that applies to one metric.
@@ -23,6 +27,7 @@ struct ResolvedTolerance {
   double tol_abs = 0.0;
   double tol_rel = 0.0;
   bool ignore = false;
+  bool known_disagreement = false;
   std::string source;  ///< "defaults" or "rule N (pattern)"
   std::string note;
   /// max(tol_abs, tol_rel * |baseline|)

@@ -47,6 +47,8 @@ std::string to_string(GateStatus s) {
       return "new";
     case GateStatus::ignored:
       return "ignored";
+    case GateStatus::known:
+      return "known";
   }
   return "FAIL";
 }
@@ -87,13 +89,27 @@ GateResult run_gate(const Baseline& baseline, const std::vector<results::CaseRes
       row.status = GateStatus::fail;
       row.reason = std::move(why);
     };
-    if (in_cand && c->second.metric->verdict() == results::Verdict::fail) {
-      // Ignore rules relax the baseline comparison only: a failing check always fails.
+    const bool fails_check = in_cand && c->second.metric->verdict() == results::Verdict::fail;
+    std::string check_failure;
+    if (fails_check) {
       const auto& m = *c->second.metric;
-      fail(m.reference ? fmt::format("fails its own check: {} vs reference {} ({}, allowed {})",
-                                     show_value(m.value), show_value(*m.reference),
-                                     results::to_string(m.comparison), show_tolerance(m.allowed()))
-                       : "fails its own check (no reference)");
+      check_failure =
+          m.reference ? fmt::format("fails its own check: {} vs reference {} ({}, allowed {})",
+                                    show_value(m.value), show_value(*m.reference),
+                                    results::to_string(m.comparison), show_tolerance(m.allowed()))
+                      : "fails its own check (no reference)";
+    }
+    if (fails_check && !tol.known_disagreement) {
+      // Ignore rules relax the baseline comparison only: a failing check always fails.
+      fail(check_failure);
+    } else if (fails_check && in_base && std::isfinite(b->second.value) &&
+               std::isfinite(*row.candidate) &&
+               std::abs(*row.candidate - *row.baseline) > *row.allowed) {
+      fail(check_failure + "; a known disagreement, but moved beyond the tolerance (" + tol.source +
+           ")");
+    } else if (fails_check) {
+      row.status = GateStatus::known;
+      row.reason = "known disagreement (" + tol.source + "): " + tol.note + "; " + check_failure;
     } else if (tol.ignore) {
       row.status = GateStatus::ignored;
       row.reason = "ignored by " + tol.source + (tol.note.empty() ? "" : ": " + tol.note);
@@ -163,13 +179,15 @@ std::string format_gate_report(const GateResult& g) {
   out += std::string(total > 2 ? total - 2 : 0, '-') + "\n";
   for (const auto& row : cells) out += line(row);
   const auto n = g.rows.size();
-  int added = 0, ignored = 0;
+  int added = 0, ignored = 0, known = 0;
   for (const auto& r : g.rows) {
     added += r.status == GateStatus::added;
     ignored += r.status == GateStatus::ignored;
+    known += r.status == GateStatus::known;
   }
-  out += fmt::format("\n{} metrics: {} pass, {} failed, {} new, {} ignored\n", n,
-                     n - g.failed - added - ignored, g.failed, added, ignored);
+  out +=
+      fmt::format("\n{} metrics: {} pass, {} failed, {} new, {} ignored, {} known disagreements\n",
+                  n, n - g.failed - added - ignored - known, g.failed, added, ignored, known);
   if (g.accepted())
     out += fmt::format("ACCEPTED ({} metrics)\n", n);
   else
@@ -177,13 +195,15 @@ std::string format_gate_report(const GateResult& g) {
   return out;
 }
 
-std::vector<std::string> baseline_blockers(const std::vector<results::CaseResult>& candidate) {
+std::vector<std::string> baseline_blockers(const std::vector<results::CaseResult>& candidate,
+                                           const Acceptance& acceptance) {
   std::vector<std::string> out;
   for (const auto& r : candidate) {
     if (r.metrics.empty())
       out.push_back(terminal_safe(r.suite + "/" + r.case_id) + ": the case reported no metric");
     for (const auto& m : r.metrics) {
-      if (m.verdict() == results::Verdict::fail)
+      if (m.verdict() == results::Verdict::fail &&
+          !acceptance.resolve(metric_key(r, m)).known_disagreement)
         out.push_back(terminal_safe(metric_key(r, m)) + ": fails its own check (value " +
                       show_value(m.value) + ")");
       else if (!std::isfinite(m.value))

@@ -13,7 +13,7 @@
 
 namespace fbvv::report {
 
-enum class GateStatus { pass, fail, added, ignored };
+enum class GateStatus { pass, fail, added, ignored, known };
 
 struct GateRow {
   std::string key;  ///< "<suite>/<case>/<metric>"
@@ -38,9 +38,11 @@ GateResult run_gate(const Baseline& baseline, const std::vector<results::CaseRes
 /// and a final line "ACCEPTED (n metrics)" or "REJECTED: k of n metrics failed".
 std::string format_gate_report(const GateResult& g);
 
-/// Candidate metrics that forbid recording it as the baseline (own verdict fail,
-/// NaN/inf, or a case without metrics), one line each; empty if none.
-std::vector<std::string> baseline_blockers(const std::vector<results::CaseResult>& candidate);
+/// Candidate metrics that forbid recording it as the baseline (own verdict fail that
+/// the acceptance does not list as a known disagreement, NaN/inf, or a case without
+/// metrics), one line each; empty if none.
+std::vector<std::string> baseline_blockers(const std::vector<results::CaseResult>& candidate,
+                                           const Acceptance& acceptance = {});
 
 /// What replacing `before` by `after` changes: added, removed and changed metrics
 /// with old -> new, and a final count line.

@@ -71,6 +71,7 @@ void DemSystem::ensure_neighbors() {
   if (max_displacement2_ > 0.25 * settings_.skin * settings_.skin) {
     neighbors_.build(particles_, settings_.box, list_settings_);
     pair_force_.assign(neighbors_.pair_count(), PairForce{});
+    pair_acting_.assign(neighbors_.pair_count(), 0);
     displacement_.assign(particles_.size(), Vec3::Zero());
     max_displacement2_ = 0;
     build_wall_candidates();
@@ -151,15 +152,26 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
     const std::size_t j = neighbors_.partner(k);
     PairState& state = neighbors_.state(k);
     PairForce& out = pair_force_[k];
+    std::uint8_t& acting = pair_acting_[k];
     const Vec3 d = box.separation(p.position[i], p.position[j]);
     const double rsum = p.radius[i] + p.radius[j];
     const double dist2 = d.squaredNorm();
     if constexpr (kSintering) {
       // Touching, within the vdW range, or held by a neck (also at negative overlap).
+      // Clearly out of reach and unbonded: no square root (the margin keeps the exact
+      // test below the one that decides every pair near the edge).
+      const double reach = rsum + laws.particle.range();
+      if (!state.neck.active() && dist2 > reach * reach * (1.0 + 1e-9)) {
+        if (state.active()) state.reset();
+        out = PairForce{};
+        acting = 0;
+        continue;
+      }
       const double dist = std::sqrt(dist2);
       if (!laws.particle.acts(dist - rsum, state.neck)) {
         if (state.active()) state.reset();
         out = PairForce{};
+        acting = 0;
         continue;
       }
       const contact::ContactGeometry g = pair_geometry(i, j, d, dist);
@@ -170,12 +182,14 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
       out.n_cross_ft = g.normal.cross(f.contact.tangential_force);
       out.overlap = g.overlap;
       out.normal_force = f.contact.normal_force;
+      acting = out.overlap != 0;
     } else if constexpr (kJkr) {
       // Touching, or a formed JKR contact stretched no further than delta_c.
       if (dist2 >= rsum * rsum && !state.jkr.in_contact) {
         if (state.active()) {
           state.reset();
           out = PairForce{};
+          acting = 0;
         }
         continue;
       }
@@ -184,6 +198,7 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
       if (!laws.particle.acts(rsum - dist, r_star, state.jkr)) {  // the contact just broke
         state.reset();
         out = PairForce{};
+        acting = 0;
         continue;
       }
       contact::ContactGeometry g = pair_geometry(i, j, d, dist);
@@ -195,11 +210,13 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
       out.n_cross_ft = g.normal.cross(f.tangential_force);
       out.overlap = g.overlap;
       out.normal_force = f.normal_force;
+      acting = out.overlap != 0;
     } else {
       if (dist2 >= rsum * rsum) {
         if (state.in_contact) {  // the contact just ended
           state.reset();
           out = PairForce{};
+          acting = 0;
         }
         continue;
       }
@@ -212,11 +229,14 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
       out.n_cross_ft = g.normal.cross(f.tangential_force);
       out.overlap = g.overlap;
       out.normal_force = f.normal_force;
+      acting = out.overlap != 0;
     }
   }
 
   // 2. Gather per particle in a fixed order (row entries, then transposed entries),
-  //    gravity and external forces: deterministic for any thread count.
+  //    gravity and external forces: deterministic for any thread count. The dense
+  //    acting flags spare loading the (cache-line sized) force of every listed pair
+  //    that does not touch.
   const bool two_d = settings_.dimension == 2;
 #pragma omp parallel for schedule(static) if (static_cast <std::ptrdiff_t>(n) > parallel_min)
   for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
@@ -225,15 +245,16 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
     Vec3 t = Vec3::Zero();
     const double r = p.radius[i];
     for (std::uint32_t k = neighbors_.row_begin(i); k < neighbors_.row_begin(i + 1); ++k) {
+      if (!pair_acting_[k]) continue;
       const PairForce& pf = pair_force_[k];
-      if (pf.overlap == 0) continue;
       f += pf.force;
       t += (r - arm_shift * pf.overlap) * pf.n_cross_ft;
     }
     for (std::uint32_t q = neighbors_.transposed_begin(i); q < neighbors_.transposed_begin(i + 1);
          ++q) {
-      const PairForce& pf = pair_force_[neighbors_.transposed_entry(q)];
-      if (pf.overlap == 0) continue;
+      const std::uint32_t k = neighbors_.transposed_entry(q);
+      if (!pair_acting_[k]) continue;
+      const PairForce& pf = pair_force_[k];
       f -= pf.force;  // Newton's third law; the torque has the same sign (see header)
       t += (r - arm_shift * pf.overlap) * pf.n_cross_ft;
     }

@@ -119,6 +119,7 @@ class DemSystem {
   NeighborList neighbors_;
   NeighborListSettings list_settings_;
   std::vector<PairForce> pair_force_;
+  std::vector<std::uint8_t> pair_acting_;  ///< 1 where pair_force_[k] is non-zero (overlap != 0)
   std::vector<PairForce> wall_force_;
   /// Per wall, the particles that can touch it before the next neighbour build.
   std::vector<std::vector<std::uint32_t>> wall_candidates_;

@@ -96,6 +96,12 @@ TEST(Acceptance, ErrorsNameTheKey) {
   EXPECT_NE(error_of("[[rule]]\npattern = \"a\"\nignore = 1\n").find("key 'ignore'"),
             std::string::npos);
   EXPECT_NE(error_of("defaults = 3\n").find("'defaults' must be a table"), std::string::npos);
+  EXPECT_NE(
+      error_of("[[rule]]\npattern = \"a\"\nknown_disagreement = true\n").find("needs a 'note'"),
+      std::string::npos);
+  EXPECT_NE(error_of("[[rule]]\npattern = \"a\"\nknown_disagreement = 1\nnote = \"x\"\n")
+                .find("key 'known_disagreement'"),
+            std::string::npos);
   // Syntax errors come with toml11's location.
   const std::string syntax = error_of("[defaults\ntol_rel = 1\n");
   EXPECT_NE(syntax.find("acceptance.toml"), std::string::npos) << syntax;

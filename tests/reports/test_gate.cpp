@@ -165,6 +165,29 @@ TEST(Gate, RejectsAUnitChangeAndACaseWithoutMetrics) {
   EXPECT_EQ(row(g, "verification/empty/*").reason, "the case reported no metric");
 }
 
+TEST(Gate, KnownDisagreementPassesButStillBoundsTheDrift) {
+  auto run = reference_run();
+  run[0].metrics[0].value = 0.5;  // fails its own check (restitution vs 0.9)
+  const auto base = baseline_from(run);
+  Acceptance a;
+  a.rules.push_back({"verification/hooke/restitution", std::nullopt, 0.01, false,
+                     "the model's restitution differs from the paper's", true});
+  GateResult g = run_gate(base, run, a);
+  EXPECT_TRUE(g.accepted());
+  EXPECT_EQ(row(g, "verification/hooke/restitution").status, GateStatus::known);
+  EXPECT_NE(row(g, "verification/hooke/restitution").reason.find("known disagreement"),
+            std::string::npos);
+  EXPECT_TRUE(baseline_blockers(run, a).empty());
+  EXPECT_EQ(baseline_blockers(run).size(), 1u);  // without the rule it blocks
+  // Still failing and moved beyond its tolerance: rejected.
+  run[0].metrics[0].value = 0.6;
+  g = run_gate(base, run, a);
+  EXPECT_FALSE(g.accepted());
+  EXPECT_EQ(row(g, "verification/hooke/restitution").status, GateStatus::fail);
+  // Without the rule the same failure is rejected outright.
+  EXPECT_FALSE(run_gate(base, run, Acceptance{}).accepted());
+}
+
 TEST(Gate, BaselineBlockersListFailingAndNonFiniteMetrics) {
   auto run = reference_run();
   EXPECT_TRUE(baseline_blockers(run).empty());
