@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 
+#include <omp.h>
+
 #include "solver/core/error.hpp"
 
 namespace fbvv::dem {
@@ -83,77 +85,93 @@ void NeighborList::build(const ParticleStore& p, const PeriodicBox& box,
   }
 
   // Rows are searched cell by cell, so each cell's stencil is set up once and the
-  // particles searched one after the other are neighbours in space; the rows land in
-  // a scratch buffer and are then copied into CSR order.
+  // particles searched one after the other are neighbours in space. Cells are shared
+  // out among the threads; each thread writes its rows into its own scratch buffer,
+  // and the rows are then copied into CSR order by particle index, so the list is
+  // the same for any number of threads.
   const bool had_rows = offset_.size() == n + 1;
   row_start_.resize(n);
   row_length_.resize(n);
-  scratch_partner_.clear();
-  std::vector<int> stencil;
-  for (int cz = 0; cz < nc[2]; ++cz)
-    for (int cy = 0; cy < nc[1]; ++cy)
-      for (int cx = 0; cx < nc[0]; ++cx) {
-        const int own_cell = cell_index(cx, cy, cz);
-        if (cell_start_[own_cell] == cell_start_[own_cell + 1]) continue;
-        // Neighbouring cells: per direction the coordinates -1, 0, +1 away, wrapped
-        // where periodic and deduplicated (with two cells in a periodic direction
-        // -1 and +1 are the same cell); the stencil is their product.
-        std::array<std::array<int, 3>, 3> near{};
-        std::array<int, 3> n_near{};
-        const int own[3] = {cx, cy, cz};
-        for (int k = 0; k < 3; ++k)
-          for (int d = -1; d <= 1; ++d) {
-            int c = own[k] + d;
-            if (c < 0 || c >= nc[k]) {
-              if (!box.periodic[k] || nc[k] == 1) continue;
-              c = (c + nc[k]) % nc[k];
-            }
-            if (std::find(near[k].begin(), near[k].begin() + n_near[k], c) ==
-                near[k].begin() + n_near[k])
-              near[k][n_near[k]++] = c;
+  row_buffer_.resize(n);
+  const bool parallel = n >= s.parallel_threshold;
+  const int n_buffers = parallel ? omp_get_max_threads() : 1;
+  if (static_cast<int>(scratch_partner_.size()) < n_buffers) scratch_partner_.resize(n_buffers);
+  const auto n_cells_signed = static_cast<std::ptrdiff_t>(n_cells);
+#pragma omp parallel num_threads(n_buffers) if (parallel)
+  {
+    const int buffer = omp_get_thread_num();
+    std::vector<std::uint32_t>& scratch = scratch_partner_[buffer];
+    scratch.clear();
+    std::vector<int> stencil;
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t own = 0; own < n_cells_signed; ++own) {
+      const int own_cell = static_cast<int>(own);
+      if (cell_start_[own_cell] == cell_start_[own_cell + 1]) continue;
+      const int own_coord[3] = {own_cell % nc[0], (own_cell / nc[0]) % nc[1],
+                                own_cell / (nc[0] * nc[1])};
+      // Neighbouring cells: per direction the coordinates -1, 0, +1 away, wrapped
+      // where periodic and deduplicated (with two cells in a periodic direction
+      // -1 and +1 are the same cell); the stencil is their product.
+      std::array<std::array<int, 3>, 3> near{};
+      std::array<int, 3> n_near{};
+      for (int k = 0; k < 3; ++k)
+        for (int d = -1; d <= 1; ++d) {
+          int c = own_coord[k] + d;
+          if (c < 0 || c >= nc[k]) {
+            if (!box.periodic[k] || nc[k] == 1) continue;
+            c = (c + nc[k]) % nc[k];
           }
-        stencil.clear();
-        for (int a = 0; a < n_near[2]; ++a)
-          for (int b = 0; b < n_near[1]; ++b)
-            for (int c = 0; c < n_near[0]; ++c)
-              stencil.push_back(cell_index(near[0][c], near[1][b], near[2][a]));
-
-        for (std::uint32_t t = cell_start_[own_cell]; t < cell_start_[own_cell + 1]; ++t) {
-          const std::uint32_t i = cell_particles_[t];
-          const Vec3& xi = p.position[i];
-          const std::size_t begin = scratch_partner_.size();
-          for (int c : stencil)
-            for (std::uint32_t u = cell_start_[c]; u < cell_start_[c + 1]; ++u) {
-              const std::uint32_t j = cell_particles_[u];
-              if (j <= i) continue;
-              const double reach = p.radius[i] + p.radius[j] + s.interaction_range + s.skin;
-              if (box.separation(xi, p.position[j]).squaredNorm() < reach * reach)
-                scratch_partner_.push_back(j);
-            }
-          // Pairs whose history is active (touching, or held by a sintering neck at
-          // any separation) stay in the list even beyond the search reach.
-          if (had_rows)
-            for (std::uint32_t a = offset_[i]; a < offset_[i + 1]; ++a)
-              if (state_[a].active()) scratch_partner_.push_back(partner_[a]);
-          const auto row = scratch_partner_.begin() + static_cast<std::ptrdiff_t>(begin);
-          std::sort(row, scratch_partner_.end());
-          scratch_partner_.erase(std::unique(row, scratch_partner_.end()), scratch_partner_.end());
-          row_start_[i] = static_cast<std::uint32_t>(begin);
-          row_length_[i] = static_cast<std::uint32_t>(scratch_partner_.size() - begin);
+          if (std::find(near[k].begin(), near[k].begin() + n_near[k], c) ==
+              near[k].begin() + n_near[k])
+            near[k][n_near[k]++] = c;
         }
+      stencil.clear();
+      for (int a = 0; a < n_near[2]; ++a)
+        for (int b = 0; b < n_near[1]; ++b)
+          for (int c = 0; c < n_near[0]; ++c)
+            stencil.push_back(cell_index(near[0][c], near[1][b], near[2][a]));
+
+      for (std::uint32_t t = cell_start_[own_cell]; t < cell_start_[own_cell + 1]; ++t) {
+        const std::uint32_t i = cell_particles_[t];
+        const Vec3& xi = p.position[i];
+        const std::size_t begin = scratch.size();
+        for (int c : stencil)
+          for (std::uint32_t u = cell_start_[c]; u < cell_start_[c + 1]; ++u) {
+            const std::uint32_t j = cell_particles_[u];
+            if (j <= i) continue;
+            const double reach = p.radius[i] + p.radius[j] + s.interaction_range + s.skin;
+            if (box.separation(xi, p.position[j]).squaredNorm() < reach * reach)
+              scratch.push_back(j);
+          }
+        // Pairs whose history is active (touching, or held by a sintering neck at
+        // any separation) stay in the list even beyond the search reach.
+        if (had_rows)
+          for (std::uint32_t a = offset_[i]; a < offset_[i + 1]; ++a)
+            if (state_[a].active()) scratch.push_back(partner_[a]);
+        const auto row = scratch.begin() + static_cast<std::ptrdiff_t>(begin);
+        std::sort(row, scratch.end());
+        scratch.erase(std::unique(row, scratch.end()), scratch.end());
+        row_start_[i] = static_cast<std::uint32_t>(begin);
+        row_length_[i] = static_cast<std::uint32_t>(scratch.size() - begin);
+        row_buffer_[i] = static_cast<std::uint16_t>(buffer);
       }
+    }
+  }
   new_offset_.resize(n + 1);
   new_offset_[0] = 0;
   for (std::size_t i = 0; i < n; ++i) new_offset_[i + 1] = new_offset_[i] + row_length_[i];
-  new_partner_.resize(scratch_partner_.size());
-  for (std::size_t i = 0; i < n; ++i)
-    std::copy_n(scratch_partner_.begin() + row_start_[i], row_length_[i],
+  new_partner_.resize(new_offset_[n]);
+  const auto n_signed = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (parallel)
+  for (std::ptrdiff_t i = 0; i < n_signed; ++i)
+    std::copy_n(scratch_partner_[row_buffer_[i]].begin() + row_start_[i], row_length_[i],
                 new_partner_.begin() + new_offset_[i]);
 
   // Carry history over: merge old and new rows (both sorted by partner).
   new_state_.assign(new_partner_.size(), PairState{});
   if (had_rows) {
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static) if (parallel)
+    for (std::ptrdiff_t i = 0; i < n_signed; ++i) {
       std::uint32_t a = offset_[i], a_end = offset_[i + 1];
       std::uint32_t b = new_offset_[i], b_end = new_offset_[i + 1];
       while (a < a_end && b < b_end) {
@@ -172,7 +190,8 @@ void NeighborList::build(const ParticleStore& p, const PeriodicBox& box,
   state_.swap(new_state_);
 
   owner_.resize(partner_.size());
-  for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for schedule(static) if (parallel)
+  for (std::ptrdiff_t i = 0; i < n_signed; ++i)
     for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) owner_[k] = i;
 
   // Transposed index: entries grouped by partner, ascending k within each group.

@@ -24,6 +24,7 @@ struct NeighborListSettings {
   double skin = 0;  ///< extra search distance [m]; rebuild when any particle moved skin/2
   double interaction_range = 0;  ///< largest surface gap at which a law acts [m] (0: contact only)
   int dimension = 3;
+  std::size_t parallel_threshold = 2000;  ///< particles from which the build uses threads
 };
 
 class NeighborList {
@@ -69,8 +70,9 @@ class NeighborList {
   std::vector<std::uint32_t> cell_of_;  // cell of each particle
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> cell_particles_;
-  std::vector<std::uint32_t> row_start_, row_length_;  // rows in scratch_partner_
-  std::vector<std::uint32_t> scratch_partner_;         // rows in cell order
+  std::vector<std::uint32_t> row_start_, row_length_;        // rows in scratch_partner_
+  std::vector<std::uint16_t> row_buffer_;                    // which thread's buffer holds the row
+  std::vector<std::vector<std::uint32_t>> scratch_partner_;  // per thread, rows in cell order
   std::vector<std::uint32_t> new_offset_, new_partner_;
   std::vector<PairState> new_state_;
 };

@@ -2,6 +2,9 @@
 // brute-force pair search, periodic images, history transfer and the transposed index.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <cmath>
 #include <set>
 
 #include "solver/core/error.hpp"
@@ -70,6 +73,39 @@ INSTANTIATE_TEST_SUITE_P(Boxes, NeighborListMatchesBruteForce,
                                            Config{3, {true, true, true}},
                                            Config{2, {false, false, false}},
                                            Config{2, {true, false, false}}));
+
+// The threaded build (cells shared out among threads, rows copied back by particle)
+// gives the same list, entry for entry, as the serial one, and carries history the same.
+TEST(NeighborList, ThreadedBuildEqualsSerialBuild) {
+  const double l = 0.02;
+  ParticleStore p = random_particles(3000, l, 3, 11);
+  PeriodicBox box{Vec3::Zero(), Vec3(l, l, l), {true, true, false}};
+  NeighborListSettings serial{0.3e-3, 0.1e-3, 3};
+  serial.parallel_threshold = static_cast<std::size_t>(-1);
+  NeighborListSettings threaded = serial;
+  threaded.parallel_threshold = 0;
+  const int threads_before = omp_get_max_threads();
+  omp_set_num_threads(3);  // more buffers than cores is fine
+  NeighborList a, b;
+  a.build(p, box, serial);
+  b.build(p, box, threaded);
+  auto same = [&] {
+    ASSERT_EQ(a.pair_count(), b.pair_count());
+    for (std::size_t i = 0; i <= p.size(); ++i) ASSERT_EQ(a.row_begin(i), b.row_begin(i));
+    for (std::size_t k = 0; k < a.pair_count(); ++k) {
+      ASSERT_EQ(a.partner(k), b.partner(k));
+      ASSERT_EQ(a.state(k).in_contact, b.state(k).in_contact);
+    }
+  };
+  same();
+  for (std::size_t k = 0; k < a.pair_count(); k += 7)
+    a.state(k).in_contact = b.state(k).in_contact = true;
+  for (std::size_t i = 0; i < p.size(); ++i) p.position[i].x() += 1e-4 * std::sin(double(i));
+  a.build(p, box, serial);
+  b.build(p, box, threaded);
+  same();
+  omp_set_num_threads(threads_before);
+}
 
 TEST(NeighborList, HistorySurvivesRebuild) {
   ParticleStore p = random_particles(200, 0.02, 3, 5);
