@@ -6,9 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
+#include "results/metric_builders.hpp"
 #include "solver/core/error.hpp"
 #include "solver/io/case_file.hpp"
+#include "tests/solver/io/case_text.hpp"
 #include "validation/campaign.hpp"
 #include "validation/reference_values.hpp"
 
@@ -70,6 +73,70 @@ TEST(Campaign, Kuwagi2000EveryTierAndCaseIsAValidCase) {
   EXPECT_EQ(k2.sintering.grain_radius, 10e-6);
   EXPECT_EQ(k2.simulation.end_time, 1.21);
   EXPECT_THROW(d.tier("huge"), InputError);
+}
+
+// A tiny campaign (a 1 ms 2D DEM case, two cases) whose analysis counts its runs.
+results::CaseResult count_runs(const AnalysisInput& in) {
+  results::CaseResult r;
+  r.title = "tiny";
+  r.metrics.push_back(results::info("runs", static_cast<double>(in.runs.size()), "1", "runs"));
+  return r;
+}
+FBVV_VALIDATION_CAMPAIGN("tiny-test-campaign", count_runs);
+
+CampaignDefinition tiny_campaign(const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "base.toml") << io::testing::k2DCase;
+  std::ofstream(dir / "campaign.toml") << R"(name = "tiny-test-campaign"
+title = "tiny"
+base_case = "base.toml"
+[[case]]
+id = "a"
+title = "A"
+[[case]]
+id = "b"
+title = "B"
+[case.set]
+"simulation.seed" = 7
+[[tier]]
+id = "t"
+description = "tiny"
+)";
+  return load_campaign(dir);
+}
+
+TEST(Campaign, SelectedCasesRunAndTheAnalysisWaitsForAll) {
+  const fs::path dir = fs::temp_directory_path() / "fbvv-test-campaign-select";
+  fs::remove_all(dir);
+  const auto d = tiny_campaign(dir / "def");
+  CampaignRunOptions o;
+  o.output = dir / "out";
+  o.progress = false;
+  o.only_cases = {"a"};
+  auto out = run_campaign(d, "t", o);
+  EXPECT_EQ(out.cases_run, 1);
+  EXPECT_EQ(out.pending, (std::vector<std::string>{"b"}));
+  EXPECT_FALSE(out.analysed());
+  EXPECT_FALSE(fs::exists(dir / "out" / "t" / "campaign"));
+  o.only_cases = {"b"};
+  out = run_campaign(d, "t", o);  // a is complete: now the analysis runs
+  EXPECT_EQ(out.cases_run, 1);
+  EXPECT_TRUE(out.analysed());
+  ASSERT_EQ(out.result.metrics.size(), 1u);
+  EXPECT_EQ(out.result.metrics[0].value, 2.0);
+  o.only_cases.clear();
+  out = run_campaign(d, "t", o);  // everything complete: nothing runs
+  EXPECT_EQ(out.cases_run, 0);
+  EXPECT_EQ(out.cases_skipped, 2);
+  o.only_cases = {"c"};
+  try {
+    run_campaign(d, "t", o);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("unknown case 'c'"));
+    EXPECT_THAT(e.what(), HasSubstr("allowed: a, b"));
+  }
+  fs::remove_all(dir);
 }
 
 TEST(Campaign, MissingCampaignIsNamed) {
