@@ -157,21 +157,10 @@ int run_bench(const BenchOptions& o) {
       const double rebuilds = static_cast<double>(sys.neighbors().rebuild_count() - rebuilds0);
       const double contacts = static_cast<double>(sys.contact_count()) / n;
       const double bytes = std::max(0.0, rss1 - rss0) / n;
-      // Physics of the run, to compare with a peer code: kinetic energy and bed height
-      // (mean height of the top 1 % of particle tops along gravity).
-      const int up = sys.settings().dimension == 2 ? 1 : 2;
-      std::vector<double> tops;
-      for (std::size_t i = 0; i < n; ++i)
-        tops.push_back(sys.particles().position[i][up] + sys.particles().radius[i]);
-      std::sort(tops.begin(), tops.end());
-      double height = 0;
-      const std::size_t top_n = std::max<std::size_t>(1, n / 100);
-      for (std::size_t k = n - top_n; k < n; ++k) height += tops[k] / top_n;
-      double highest_centre = -INFINITY;
-      for (std::size_t i = 0; i < n; ++i)
-        highest_centre = std::max(highest_centre, sys.particles().position[i][up]);
-      const auto e = sys.energy();
-      const double kinetic = e.translational + e.rotational;
+      bench::require_finite(sys, *c, "during the timed steps");
+      const bench::BedPhysics phys = bench::bed_physics(sys);
+      const double height = phys.bed_height, highest_centre = phys.highest_centre,
+                   kinetic = phys.kinetic_energy;
       fmt::print(
           "{:<18} {:>7} {:>3} {:>9} {:>14.4g} {:>9.1f} {:>9} {:>11.2f} {:>9.0f} {:>11.4g} {:>9.4f} "
           "{:>9.4f}\n",

@@ -1,9 +1,12 @@
 // Benchmark cases (see bench_cases.hpp).
 #include "bench/bench_cases.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "solver/core/constants.hpp"
+#include "solver/core/error.hpp"
 #include "solver/core/random.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/build_system.hpp"
@@ -18,7 +21,11 @@ constexpr std::size_t kN = 7000;
 io::Case kuwagi_base(int dim, bool hertz) {
   io::Case c;
   c.simulation.dimension = dim;
-  c.simulation.time_step = hertz ? 5e-7 : 1e-6;
+  // Hertz: 1e-7 s = 0.59 Rayleigh times (0.17 us). At 5e-7 s (2.9 Rayleigh times) the
+  // settled Hertz bed diverges: with mu = inf the tangential springs of a shot's several
+  // contacts and its rotation oscillate faster than the static-load Hertz stiffness
+  // alone suggests (docs/performance.md).
+  c.simulation.time_step = hertz ? 1e-7 : 1e-6;
   c.simulation.end_time = 1.0;
   c.simulation.gravity = Vec3(0, dim == 2 ? -9.81 : 0, dim == 2 ? 0 : -9.81);
   c.material = {7800, 8e10, 0.28};
@@ -107,8 +114,10 @@ std::vector<BenchCase> all_bench_cases() {
                  "the same bed loosened and given random 0.5 m/s velocities: frequent neighbour "
                  "rebuilds (fluidized-bed regime)",
                  [] { return bed_2d(false, 1.6, 0.5, 2); }, 0, 20000});
-  out.push_back({"hertz-2d", "settled-2d with Hertz-Mindlin (E = 8e10 Pa, nu = 0.28), dt = 5e-7 s",
-                 [] { return bed_2d(true, 1.01, 0.0, 1); }, 40000, 20000});
+  out.push_back({"hertz-2d",
+                 "the settled-2d bed switched to Hertz-Mindlin (E = 8e10 Pa, nu = 0.28) and "
+                 "relaxed, dt = 1e-7 s",
+                 [] { return bed_2d(true, 1.01, 0.0, 1); }, 20000, 20000, 1, true});
   for (int tiles : {1, 2, 4})
     out.push_back({"settled-3d-" + std::to_string(7 * tiles * tiles) + "k",
                    std::to_string(kN * tiles * tiles) +
@@ -130,36 +139,92 @@ std::vector<BenchCase> all_bench_cases() {
   return out;
 }
 
+namespace {
+
+/// `cfg` with its particles replaced by the state of `from` (positions, velocities),
+/// once per offset; contact histories start afresh, which a settled bed recovers
+/// within a few steps.
+io::Case with_state_of(io::Case cfg, const dem::DemSystem& from, const std::vector<Vec3>& offsets) {
+  cfg.particles.list.clear();
+  const auto& p = from.particles();
+  for (const Vec3& offset : offsets)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      io::ParticleSpec s;
+      s.position = p.position[i] + offset;
+      s.velocity = p.velocity[i];
+      s.angular_velocity = p.angular_velocity[i];
+      s.radius = p.radius[i];
+      cfg.particles.list.push_back(s);
+    }
+  return cfg;
+}
+
+}  // namespace
+
 dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
+  if (c.from_settled_linear) {
+    // Settle with the linear spring (cheap at 1e-6 s), then switch the law and relax.
+    io::Case lin = bed_2d(false, 1.01, 0.0, 1);
+    lin.simulation.threads = threads;
+    dem::DemSystem settled = sim::build_dem_system(lin);
+    settled.advance(20000);
+    require_finite(settled, c, "while settling with the linear spring");
+    io::Case cfg = with_state_of(c.make_config(), settled, {Vec3::Zero()});
+    cfg.simulation.threads = threads;
+    dem::DemSystem sys = sim::build_dem_system(cfg);
+    sys.advance(c.settle_steps);
+    require_finite(sys, c, "while relaxing");
+    return sys;
+  }
   if (c.tiles <= 1) {
     io::Case cfg = c.make_config();
     cfg.simulation.threads = threads;
     dem::DemSystem sys = sim::build_dem_system(cfg);
     sys.advance(c.settle_steps);
+    require_finite(sys, c, "while settling");
     return sys;
   }
-  // Settle one 7000-shot cell, then tile its settled state (positions and velocities;
-  // contact histories start afresh, which a settled bed recovers within a step).
+  // Settle one 7000-shot cell, then tile its settled state.
   io::Case cell = bed_3d(1);
   cell.simulation.threads = threads;
   dem::DemSystem one = sim::build_dem_system(cell);
   one.advance(c.settle_steps);
-  io::Case cfg = c.make_config();
-  cfg.simulation.threads = threads;
-  cfg.particles.list.clear();
+  require_finite(one, c, "while settling");
   const double l = kSide * kPitch3d;
-  const auto& p = one.particles();
+  std::vector<Vec3> offsets;
   for (int ty = 0; ty < c.tiles; ++ty)
-    for (int tx = 0; tx < c.tiles; ++tx)
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        io::ParticleSpec s;
-        s.position = p.position[i] + Vec3(tx * l, ty * l, 0);
-        s.velocity = p.velocity[i];
-        s.angular_velocity = p.angular_velocity[i];
-        s.radius = p.radius[i];
-        cfg.particles.list.push_back(s);
-      }
+    for (int tx = 0; tx < c.tiles; ++tx) offsets.emplace_back(tx * l, ty * l, 0);
+  io::Case cfg = with_state_of(c.make_config(), one, offsets);
+  cfg.simulation.threads = threads;
   return sim::build_dem_system(cfg);
+}
+
+void require_finite(const dem::DemSystem& sys, const BenchCase& c, const std::string& stage) {
+  const auto& p = sys.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.position[i].allFinite() || !p.velocity[i].allFinite())
+      throw NumericalError("bench case " + c.name + ": the bed diverged (particle " +
+                           std::to_string(i) + " non-finite) " + stage +
+                           "; the time step is too large for its contact law");
+}
+
+BedPhysics bed_physics(const dem::DemSystem& sys) {
+  const auto& p = sys.particles();
+  const std::size_t n = p.size();
+  const int up = sys.settings().dimension == 2 ? 1 : 2;
+  std::vector<double> tops;
+  BedPhysics b;
+  b.highest_centre = -INFINITY;
+  for (std::size_t i = 0; i < n; ++i) {
+    tops.push_back(p.position[i][up] + p.radius[i]);
+    b.highest_centre = std::max(b.highest_centre, p.position[i][up]);
+  }
+  std::sort(tops.begin(), tops.end());
+  const std::size_t top_n = std::max<std::size_t>(1, n / 100);
+  for (std::size_t k = n - top_n; k < n; ++k) b.bed_height += tops[k] / top_n;
+  const auto e = sys.energy();
+  b.kinetic_energy = e.translational + e.rotational;
+  return b;
 }
 
 }  // namespace fbvv::bench

@@ -20,12 +20,26 @@ struct BenchCase {
   std::size_t settle_steps = 0;  ///< untimed steps that settle the bed before timing
   std::size_t steps = 20000;     ///< timed steps
   int tiles = 1;                 ///< 3D: the settled 7000-shot cell tiled tiles x tiles
+  /// Start from the settled-2d bed (linear spring) and relax settle_steps with this law.
+  bool from_settled_linear = false;
 };
 
 /// All benchmark cases, in report order.
 std::vector<BenchCase> all_bench_cases();
 
-/// The case's particle bed: built from config (lattice start), then settled.
+/// The case's particle bed: built from config (lattice start), then settled; a
+/// NumericalError names the case if the bed diverges.
 dem::DemSystem prepare_bench_system(const BenchCase& c, int threads);
+
+/// Physics of a bench bed, to compare with a peer code and with expectations.
+struct BedPhysics {
+  double kinetic_energy = 0;  ///< translational + rotational [J]
+  double bed_height = 0;      ///< mean top (centre + radius) of the highest 1 % [m]
+  double highest_centre = 0;  ///< [m]
+};
+BedPhysics bed_physics(const dem::DemSystem& sys);
+
+/// NumericalError naming the case and `stage` if any position or velocity is non-finite.
+void require_finite(const dem::DemSystem& sys, const BenchCase& c, const std::string& stage);
 
 }  // namespace fbvv::bench

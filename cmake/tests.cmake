@@ -8,7 +8,7 @@ if(FBVV_BUILD_TESTS)
       results:results
       solver/core:core solver/io:io solver/contact:contact solver/dem:dem
       solver/analysis:analysis solver/fluid:fluid solver/coupling:coupling solver/sim:sim
-      reports:report app:app validation:validation)
+      reports:report app:app validation:validation bench:bench)
   foreach(pair IN LISTS FBVV_TEST_MODULES)
     string(REPLACE ":" ";" parts ${pair})
     list(GET parts 0 dir)
