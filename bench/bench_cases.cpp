@@ -161,6 +161,16 @@ io::Case with_state_of(io::Case cfg, const dem::DemSystem& from, const std::vect
 
 }  // namespace
 
+dem::DemSystem relax_from_settled_linear(const BenchCase& c, const dem::DemSystem& settled,
+                                         int threads) {
+  io::Case cfg = with_state_of(c.make_config(), settled, {Vec3::Zero()});
+  cfg.simulation.threads = threads;
+  dem::DemSystem sys = sim::build_dem_system(cfg);
+  sys.advance(c.settle_steps);
+  require_finite(sys, c, "while relaxing");
+  return sys;
+}
+
 dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
   if (c.from_settled_linear) {
     // Settle with the linear spring (cheap at 1e-6 s), then switch the law and relax.
@@ -169,12 +179,7 @@ dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
     dem::DemSystem settled = sim::build_dem_system(lin);
     settled.advance(20000);
     require_finite(settled, c, "while settling with the linear spring");
-    io::Case cfg = with_state_of(c.make_config(), settled, {Vec3::Zero()});
-    cfg.simulation.threads = threads;
-    dem::DemSystem sys = sim::build_dem_system(cfg);
-    sys.advance(c.settle_steps);
-    require_finite(sys, c, "while relaxing");
-    return sys;
+    return relax_from_settled_linear(c, settled, threads);
   }
   if (c.tiles <= 1) {
     io::Case cfg = c.make_config();

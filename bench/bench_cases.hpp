@@ -31,6 +31,11 @@ std::vector<BenchCase> all_bench_cases();
 /// NumericalError names the case if the bed diverges.
 dem::DemSystem prepare_bench_system(const BenchCase& c, int threads);
 
+/// A `from_settled_linear` case started from `settled` (the prepared settled-2d bed, so
+/// a caller holding one need not settle it again): the law switched, then relaxed.
+dem::DemSystem relax_from_settled_linear(const BenchCase& c, const dem::DemSystem& settled,
+                                         int threads);
+
 /// Physics of a bench bed, to compare with a peer code and with expectations.
 struct BedPhysics {
   double kinetic_energy = 0;  ///< translational + rotational [J]

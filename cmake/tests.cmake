@@ -1,6 +1,14 @@
 # Unit tests: one GoogleTest executable per solver module, from tests/<path>/,
 # each test labelled `unit`. Verification cases: one CTest test per file in
 # verification/, labelled `verification`, run through `fbvv verify --only`.
+#
+# Every test runs single-threaded unless it sets its own thread count, and OpenMP
+# threads sleep rather than spin while waiting: CTest runs two tests at once on the two
+# cores, and spinning threads of a test that does use two slow the other down many
+# times over (on a CPU-quota machine, beyond the 600 s timeout).
+# (Two properties of one value each: gtest_discover_tests passes no list values.)
+set(FBVV_TEST_ENVIRONMENT ENVIRONMENT OMP_NUM_THREADS=1
+                          ENVIRONMENT_MODIFICATION OMP_WAIT_POLICY=set:PASSIVE)
 if(FBVV_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -27,8 +35,8 @@ if(FBVV_BUILD_TESTS)
       target_link_libraries(${exe} PRIVATE fbvv_${lib} GTest::gtest_main GTest::gmock)
       target_compile_definitions(${exe} PRIVATE FBVV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     endif()
-    gtest_discover_tests(${exe} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60
-                         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    gtest_discover_tests(${exe} PROPERTIES LABELS unit ${FBVV_TEST_ENVIRONMENT}
+                         DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   endforeach()
 endif()
 
@@ -44,7 +52,8 @@ foreach(src IN LISTS FBVV_VERIFICATION_CASES)
   string(REPLACE "_" "-" case_id ${stem})
   add_test(NAME verification.${case_id}
            COMMAND fbvv verify --only ${case_id} -o ${CMAKE_BINARY_DIR}/results/verification)
-  set_tests_properties(verification.${case_id} PROPERTIES LABELS verification TIMEOUT ${FBVV_CASE_TIMEOUT})
+  set_tests_properties(verification.${case_id} PROPERTIES LABELS verification TIMEOUT ${FBVV_CASE_TIMEOUT}
+                                                       ${FBVV_TEST_ENVIRONMENT})
 endforeach()
 
 # Validation campaigns: the smoke tier of each, labelled `validation`, run and gated
@@ -58,5 +67,6 @@ foreach(file IN LISTS FBVV_CAMPAIGN_FILES)
   add_test(NAME validation.${name}.smoke
            COMMAND sh -c "\"$0\" validate ${name} --tier smoke --rerun -q -o ${_out} && \"$0\" gate --baseline ${CMAKE_SOURCE_DIR}/validation/baselines/${name}-smoke.json --acceptance ${dir}/acceptance.toml -i ${_out}/${name}/smoke/campaign"
                    $<TARGET_FILE:fbvv>)
-  set_tests_properties(validation.${name}.smoke PROPERTIES LABELS validation TIMEOUT ${FBVV_CASE_TIMEOUT})
+  set_tests_properties(validation.${name}.smoke PROPERTIES LABELS validation TIMEOUT ${FBVV_CASE_TIMEOUT}
+                                                            ${FBVV_TEST_ENVIRONMENT})
 endforeach()

@@ -14,6 +14,9 @@ namespace {
 
 constexpr double kD = 200e-6, kWidth = 15.3e-3, kDensity = 7800.0, kG = 9.81;
 constexpr std::size_t kN = 7000;
+/// One thread: CTest runs two tests at once on the two cores, and the physics checked
+/// here does not depend on the thread count (bit-identical, tests/solver/dem).
+constexpr int kThreads = 1;
 
 const BenchCase& bench_case(const std::string& name) {
   static const std::vector<BenchCase> all = all_bench_cases();
@@ -36,7 +39,7 @@ double hexagonal_height() {
 }
 
 TEST(BenchCases, Settled2dRestsAtAPackedBedHeight) {
-  dem::DemSystem sys = prepare_bench_system(bench_case("settled-2d"), 2);
+  dem::DemSystem sys = prepare_bench_system(bench_case("settled-2d"), kThreads);
   sys.advance(500);
   const BedPhysics b = bed_physics(sys);
   EXPECT_LT(b.kinetic_energy, at_rest_energy());
@@ -47,8 +50,8 @@ TEST(BenchCases, Settled2dRestsAtAPackedBedHeight) {
 }
 
 TEST(BenchCases, Hertz2dRelaxesToTheLinearBedsHeight) {
-  dem::DemSystem lin = prepare_bench_system(bench_case("settled-2d"), 2);
-  dem::DemSystem hertz = prepare_bench_system(bench_case("hertz-2d"), 2);
+  dem::DemSystem lin = prepare_bench_system(bench_case("settled-2d"), kThreads);
+  dem::DemSystem hertz = relax_from_settled_linear(bench_case("hertz-2d"), lin, kThreads);
   hertz.advance(500);
   const BedPhysics bl = bed_physics(lin), bh = bed_physics(hertz);
   EXPECT_LT(bh.kinetic_energy, at_rest_energy());
@@ -59,7 +62,7 @@ TEST(BenchCases, Hertz2dRelaxesToTheLinearBedsHeight) {
 }
 
 TEST(BenchCases, Agitated2dLosesEnergy) {
-  dem::DemSystem sys = prepare_bench_system(bench_case("agitated-2d"), 2);
+  dem::DemSystem sys = prepare_bench_system(bench_case("agitated-2d"), kThreads);
   const double e0 = sys.energy().total();
   const double k0 = bed_physics(sys).kinetic_energy;
   // Random 0.5 m/s velocities: N m v^2 / 2.
@@ -74,7 +77,7 @@ TEST(BenchCases, Agitated2dLosesEnergy) {
 }
 
 TEST(BenchCases, Settled3dLiesBetweenRandomCloseAndSimpleCubicPacking) {
-  dem::DemSystem sys = prepare_bench_system(bench_case("settled-3d-7k"), 2);
+  dem::DemSystem sys = prepare_bench_system(bench_case("settled-3d-7k"), kThreads);
   const BedPhysics b = bed_physics(sys);
   const double cell = 18 * 1.05 * kD;  // periodic cell side
   const double solid = kN * constants::pi / 6 * kD * kD * kD;
