@@ -200,6 +200,7 @@ std::vector<Vec3> bed_positions(int threads, std::size_t* bonded) {
 }
 
 TEST(SinteringContacts, ResultsDoNotDependOnThreadCount) {
+  const int threads_before = omp_get_max_threads();
   std::size_t bonded1 = 0, bonded2 = 0;
   const auto x1 = bed_positions(1, &bonded1);
   const auto x2 = bed_positions(2, &bonded2);
@@ -207,7 +208,7 @@ TEST(SinteringContacts, ResultsDoNotDependOnThreadCount) {
   EXPECT_EQ(bonded1, bonded2);
   ASSERT_EQ(x1.size(), x2.size());
   for (std::size_t i = 0; i < x1.size(); ++i) EXPECT_EQ(x1[i], x2[i]) << "particle " << i;
-  omp_set_num_threads(omp_get_num_procs());
+  omp_set_num_threads(threads_before);
 }
 
 }  // namespace
