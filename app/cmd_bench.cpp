@@ -150,14 +150,13 @@ int run_bench(const BenchOptions& o) {
       const std::size_t n = sys.particles().size();
       const std::size_t rebuilds0 = sys.neighbors().rebuild_count();
       const auto t0 = std::chrono::steady_clock::now();
-      sys.advance(steps);
+      bench::advance_bench(sys, *c, steps, "during the timed steps");
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double rate = static_cast<double>(n) * steps / wall;
       const double rebuilds = static_cast<double>(sys.neighbors().rebuild_count() - rebuilds0);
       const double contacts = static_cast<double>(sys.contact_count()) / n;
       const double bytes = std::max(0.0, rss1 - rss0) / n;
-      bench::require_finite(sys, *c, "during the timed steps");
       const bench::BedPhysics phys = bench::bed_physics(sys);
       const double height = phys.bed_height, highest_centre = phys.highest_centre,
                    kinetic = phys.kinetic_energy;

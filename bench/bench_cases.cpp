@@ -166,8 +166,7 @@ dem::DemSystem relax_from_settled_linear(const BenchCase& c, const dem::DemSyste
   io::Case cfg = with_state_of(c.make_config(), settled, {Vec3::Zero()});
   cfg.simulation.threads = threads;
   dem::DemSystem sys = sim::build_dem_system(cfg);
-  sys.advance(c.settle_steps);
-  require_finite(sys, c, "while relaxing");
+  advance_bench(sys, c, c.settle_steps, "while relaxing");
   return sys;
 }
 
@@ -177,24 +176,21 @@ dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
     io::Case lin = bed_2d(false, 1.01, 0.0, 1);
     lin.simulation.threads = threads;
     dem::DemSystem settled = sim::build_dem_system(lin);
-    settled.advance(20000);
-    require_finite(settled, c, "while settling with the linear spring");
+    advance_bench(settled, c, 20000, "while settling with the linear spring");
     return relax_from_settled_linear(c, settled, threads);
   }
   if (c.tiles <= 1) {
     io::Case cfg = c.make_config();
     cfg.simulation.threads = threads;
     dem::DemSystem sys = sim::build_dem_system(cfg);
-    sys.advance(c.settle_steps);
-    require_finite(sys, c, "while settling");
+    advance_bench(sys, c, c.settle_steps, "while settling");
     return sys;
   }
   // Settle one 7000-shot cell, then tile its settled state.
   io::Case cell = bed_3d(1);
   cell.simulation.threads = threads;
   dem::DemSystem one = sim::build_dem_system(cell);
-  one.advance(c.settle_steps);
-  require_finite(one, c, "while settling");
+  advance_bench(one, c, c.settle_steps, "while settling");
   const double l = kSide * kPitch3d;
   std::vector<Vec3> offsets;
   for (int ty = 0; ty < c.tiles; ++ty)
@@ -204,13 +200,13 @@ dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
   return sim::build_dem_system(cfg);
 }
 
-void require_finite(const dem::DemSystem& sys, const BenchCase& c, const std::string& stage) {
-  const auto& p = sys.particles();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.position[i].allFinite() || !p.velocity[i].allFinite())
-      throw NumericalError("bench case " + c.name + ": the bed diverged (particle " +
-                           std::to_string(i) + " non-finite) " + stage +
-                           "; the time step is too large for its contact law");
+void advance_bench(dem::DemSystem& sys, const BenchCase& c, std::size_t steps,
+                   const std::string& stage) {
+  try {
+    sys.advance(steps);
+  } catch (const ParticleDivergence& e) {
+    throw ParticleDivergence("bench case " + c.name + " " + stage + ": " + e.what());
+  }
 }
 
 BedPhysics bed_physics(const dem::DemSystem& sys) {

@@ -44,7 +44,9 @@ struct BedPhysics {
 };
 BedPhysics bed_physics(const dem::DemSystem& sys);
 
-/// NumericalError naming the case and `stage` if any position or velocity is non-finite.
-void require_finite(const dem::DemSystem& sys, const BenchCase& c, const std::string& stage);
+/// sys.advance(steps); a diverging bed (ParticleDivergence) is reported naming the case
+/// and `stage` ("while settling", ...).
+void advance_bench(dem::DemSystem& sys, const BenchCase& c, std::size_t steps,
+                   const std::string& stage);
 
 }  // namespace fbvv::bench

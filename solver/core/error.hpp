@@ -20,4 +20,12 @@ class NumericalError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The particle motion itself became non-finite (an unstable DEM time step, a
+/// diverging force): a NumericalError that wrappers of other solvers (the gas) pass
+/// on unchanged rather than blame on themselves.
+class ParticleDivergence : public NumericalError {
+ public:
+  using NumericalError::NumericalError;
+};
+
 }  // namespace fbvv

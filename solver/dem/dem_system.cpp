@@ -1,6 +1,8 @@
 // DEM system: force evaluation and velocity-Verlet integration (see dem_system.hpp).
 #include "solver/dem/dem_system.hpp"
 
+#include <fmt/core.h>
+
 #include <omp.h>
 
 #include <algorithm>
@@ -363,9 +365,11 @@ double DemSystem::kick_drift(double h, double dt) {
   const auto n = static_cast<std::ptrdiff_t>(p.size());
   const bool periodic = settings_.box.any_periodic();
   double max_d2 = max_displacement2_;
+  bool non_finite = false;  // a NaN displacement would vanish in the max reduction
 #pragma omp parallel for schedule(static) if (n > settings_.parallel_threshold) \
     reduction(max                                                               \
-              : max_d2)
+              : max_d2) reduction(||                                            \
+                                  : non_finite)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double a = h * p.inverse_mass[i];
     const double b = h * p.inverse_inertia[i];
@@ -388,9 +392,27 @@ double DemSystem::kick_drift(double h, double dt) {
       p.angular_velocity_predicted[i][k] = p.angular_velocity[i][k] + dw;
     }
     if (periodic) settings_.box.wrap(x);
-    max_d2 = std::max(max_d2, moved.squaredNorm());
+    const double d2 = moved.squaredNorm();
+    non_finite = non_finite || !std::isfinite(d2);
+    max_d2 = std::max(max_d2, d2);
   }
+  if (non_finite) report_divergence();
   return max_d2;
+}
+
+void DemSystem::report_divergence() const {
+  const auto& p = particles_;
+  std::size_t i = 0;
+  // The test kick_drift made: a non-finite position or an overflowing displacement.
+  while (i < p.size() && p.position[i].allFinite() && std::isfinite(displacement_[i].squaredNorm()))
+    ++i;
+  const std::size_t id = i < p.size() ? p.id[i] : 0;
+  throw ParticleDivergence(fmt::format(
+      "the particle motion diverged at t = {:.6g} s (step {}): the position of particle {} "
+      "(id {}) is no longer finite; the time step {:.6g} s is too long for the "
+      "stiffest contact it met (an explicit integrator needs dt well below the contact "
+      "period), or a force diverged",
+      time_ + settings_.time_step, steps_ + 1, i, id, settings_.time_step));
 }
 
 template <int kDim>

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "solver/contact/contact_geometry.hpp"
+#include "solver/core/error.hpp"
 #include "solver/dem/contact_laws.hpp"
 #include "solver/dem/neighbor_list.hpp"
 #include "solver/dem/particle_store.hpp"
@@ -61,7 +62,8 @@ class DemSystem {
   DemSystem(ParticleStore particles, std::vector<Wall> walls, ContactLaws laws,
             DemSettings settings);
 
-  /// Advances one time step.
+  /// Advances one time step. Throws fbvv::ParticleDivergence, naming the particle and
+  /// the time, as soon as a position becomes non-finite.
   void step();
   /// Advances n steps.
   void advance(std::size_t n_steps);
@@ -102,6 +104,8 @@ class DemSystem {
   void compute_forces(double spring_dt);
   template <int kDim>
   double kick_drift(double h, double dt);  ///< returns the largest displacement^2
+  /// Throws ParticleDivergence for the first particle with a non-finite position.
+  [[noreturn]] void report_divergence() const;
   template <int kDim>
   void kick(double h);
   /// 2D: zeroes the z velocity and the x, y angular velocities (and their predictions).

@@ -63,8 +63,9 @@ void NeighborList::build(const ParticleStore& p, const PeriodicBox& box,
   const Vec3 cell_size(len[0] / nc[0], len[1] / nc[1], s.dimension == 2 ? 1.0 : len[2] / nc[2]);
   auto cell_coord = [&](const Vec3& x, int k) {
     if (nc[k] == 1) return 0;
-    int c = static_cast<int>(std::floor((x[k] - box.min[k]) / cell_size[k]));
-    return std::clamp(c, 0, nc[k] - 1);
+    // Clamped as a double: a particle far outside the box must not overflow the int.
+    const double c = std::floor((x[k] - box.min[k]) / cell_size[k]);
+    return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(nc[k] - 1)));
   };
   auto cell_index = [&](int cx, int cy, int cz) { return (cz * nc[1] + cy) * nc[0] + cx; };
   const std::size_t n_cells = static_cast<std::size_t>(nc[0]) * nc[1] * nc[2];

@@ -127,9 +127,13 @@ void check_simulation(const Case& c, const Checker& ck) {
   }
   ck.finite_vec(s.gravity, "simulation.gravity");
   ck.planar(s.gravity, "simulation.gravity", "gravity");
-  ck.require(std::isfinite(s.min_steps_per_contact) && s.min_steps_per_contact >= 1,
+  // Velocity Verlet is unstable for omega dt >= 2, omega = pi / t_contact for an
+  // undamped contact: fewer than pi/2 steps per collision diverge even for one pair,
+  // and damping and several contacts per particle make omega larger still.
+  ck.require(std::isfinite(s.min_steps_per_contact) && s.min_steps_per_contact >= 2,
              "simulation.min_steps_per_contact",
-             fmt::format("found {}; allowed: a number >= 1 (time steps per shortest collision)",
+             fmt::format("found {}; allowed: a number >= 2 (time steps per shortest collision; "
+                         "velocity Verlet diverges below pi/2 = 1.571)",
                          num(s.min_steps_per_contact)));
   ck.require(s.threads >= 0, "simulation.threads",
              fmt::format("found {}; allowed: 0 (OpenMP default) or a positive count", s.threads));

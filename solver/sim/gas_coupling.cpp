@@ -119,6 +119,8 @@ fluid::SimpleReport CoupledGas::step() {
   fluid::SimpleReport report;
   try {
     report = coupler_->step();
+  } catch (const ParticleDivergence&) {
+    throw;  // the particles, not the gas
   } catch (const NumericalError& e) {
     throw NumericalError(
         fmt::format("coupled gas step at t = {:.6g} s: {} (the gas diverged; a shorter gas step, "

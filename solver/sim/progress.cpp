@@ -42,6 +42,10 @@ void ProgressLine::finish(const std::string& extra) {
   print(total_, extra, true);
 }
 
+void ProgressLine::stop(double done) {
+  print(done, "stopped", true);
+}
+
 void ProgressLine::print(double done, const std::string& extra, bool final) {
   const double el = elapsed_s();
   const double frac = total_ > 0 ? std::min(1.0, done / total_) : 1.0;

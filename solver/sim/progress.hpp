@@ -14,6 +14,8 @@ class ProgressLine {
   void update(double done, const std::string& extra = "");
   /// Prints the final line (always) and a newline.
   void finish(const std::string& extra = "");
+  /// Ends the line at `done` after a failure ("stopped", no ETA).
+  void stop(double done);
   double elapsed_s() const;
 
  private:

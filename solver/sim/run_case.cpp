@@ -239,26 +239,41 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
   };
 
   ProgressLine progress("fbvv run " + c.name, c.simulation.end_time, "s");
-  record();
   std::unique_ptr<CoupledGasRecorder> gas;
-  if (c.gas.enabled) gas = std::make_unique<CoupledGasRecorder>(c, sys);
   std::size_t done = 0;
-  while (done < n_steps) {
-    // One gas step advances dem_substeps DEM steps (the last one may overshoot end_time
-    // by less than a gas step, said in the run's metrics); without gas, one DEM step.
-    const std::size_t before = done;
-    if (gas) {
-      gas->step();
-      done += static_cast<std::size_t>(c.gas.dem_substeps);
-    } else {
-      sys.step();
-      ++done;
+  try {
+    record();
+    if (c.gas.enabled) gas = std::make_unique<CoupledGasRecorder>(c, sys);
+    while (done < n_steps) {
+      // One gas step advances dem_substeps DEM steps (the last one may overshoot end_time
+      // by less than a gas step, said in the run's metrics); without gas, one DEM step.
+      const std::size_t before = done;
+      if (gas) {
+        gas->step();
+        done += static_cast<std::size_t>(c.gas.dem_substeps);
+      } else {
+        sys.step();
+        ++done;
+      }
+      if (done / out_every != before / out_every || done >= n_steps) record();
+      if (options.progress && (done >> 8) != (before >> 8))
+        progress.update(sys.time(),
+                        gas ? fmt::format("{} contacts, dP {:.1f} Pa", sys.contact_count(),
+                                          gas->last_pressure_drop())
+                            : fmt::format("{} contacts", sys.contact_count()));
     }
-    if (done / out_every != before / out_every || done >= n_steps) record();
-    if (options.progress && (done >> 8) != (before >> 8))
-      progress.update(sys.time(), gas ? fmt::format("{} contacts, dP {:.1f} Pa",
-                                                    sys.contact_count(), gas->last_pressure_drop())
-                                      : fmt::format("{} contacts", sys.contact_count()));
+  } catch (const ParticleDivergence& e) {
+    if (snapshots) fs::remove_all(snap_stage);  // no partial output
+    if (options.progress) progress.stop(sys.time());
+    throw ParticleDivergence(fmt::format(
+        "run '{}': {}. Lower simulation.time_step (now {:.6g} s) or raise "
+        "simulation.min_steps_per_contact (now {:.6g}; the check it sets uses one collision, "
+        "a packed bed's contacts act together)",
+        c.name, e.what(), dt, c.simulation.min_steps_per_contact));
+  } catch (...) {
+    if (snapshots) fs::remove_all(snap_stage);
+    if (options.progress) progress.stop(sys.time());
+    throw;
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

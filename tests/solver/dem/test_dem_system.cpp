@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include <omp.h>
 
@@ -108,6 +110,43 @@ TEST(DemSystem, MovingWallPushesParticle) {
   DemSystem sys(p, walls, hooke(1000, 0.9, 0.5), settings(3, 1e-6, Vec3::Zero(), 0.02));
   sys.advance(20000);
   EXPECT_GT(sys.particles().velocity[0].y(), 0.05);
+}
+
+// A sphere squeezed between two walls oscillates with omega = sqrt(2 k / m) and never
+// leaves them. Velocity Verlet is stable for omega dt < 2: just below, the motion stays
+// bounded; above it grows (|lambda| = 6.85 per step at omega dt = 3) until the position
+// overflows, and the step that finds it throws, naming the particle and the time.
+TEST(DemSystem, UnstableTimeStepIsReportedAsParticleDivergence) {
+  constexpr double r = 1e-3, k = 100, squeeze = 1e-4;
+  const double m = 2500 * 4.0 / 3.0 * 3.141592653589793 * r * r * r;
+  const double omega = std::sqrt(2 * k / m);
+  auto squeezed = [&](double dt) {
+    ParticleStore p;
+    p.add(Vec3(r - 0.5 * squeeze, 0.5, 0.5), Vec3(0.01, 0, 0), Vec3::Zero(), r, 2500, false);
+    std::vector<Wall> walls = {
+        {"left", Vec3::Zero(), Vec3::UnitX(), Vec3::Zero()},
+        {"right", Vec3(2 * r - squeeze, 0, 0), -Vec3::UnitX(), Vec3::Zero()}};
+    return DemSystem(p, walls, hooke(k, 1.0, 0.5), settings(3, dt, Vec3::Zero(), 1.0));
+  };
+  DemSystem stable = squeezed(0.9 * 2 / omega);
+  EXPECT_NO_THROW(stable.advance(5000));
+  EXPECT_LT(std::abs(stable.particles().position[0].x() - (r - 0.5 * squeeze)), squeeze);
+
+  DemSystem unstable = squeezed(1.5 * 2 / omega);
+  try {
+    unstable.advance(5000);
+    FAIL() << "no divergence reported";
+  } catch (const ParticleDivergence& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("diverged at t = "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("particle 0 (id 0)"), std::string::npos) << msg;
+    // Reported when the squared displacement overflows (|d| > 1.3e154 m, from 1e-4 m):
+    // after log(1.3e158) / log(6.85) = 186 steps if both walls always pressed, and by
+    // log(1.3e158) / log(2) = 526 steps once the amplitude exceeds the squeeze and one
+    // wall acts at a time (omega dt = 3 / sqrt 2, |lambda| = 2); not at once, not never.
+    EXPECT_GE(unstable.step_count(), 186u);
+    EXPECT_LE(unstable.step_count(), 600u);
+  }
 }
 
 // Walls are checked only against the particles listed near them at the last
