@@ -45,8 +45,12 @@ TEST(Voidage2DTo3D, BothAreMonotoneAndHoomansIsDenserNearPacking) {
     EXPECT_GT(l, prev_l);
     // Hoomans is denser near close packing; the curves cross at eps_2D ~ 0.40
     // ((2/sqrt(pi sqrt 3)) s^1.5 = (2/3) s at s = 1 - eps_2D = 0.604).
-    if (e < 0.39) EXPECT_LT(h, l);
-    if (e > 0.41) EXPECT_GT(h, l);
+    if (e < 0.39) {
+      EXPECT_LT(h, l);
+    }
+    if (e > 0.41) {
+      EXPECT_GT(h, l);
+    }
     prev_h = h;
     prev_l = l;
   }
