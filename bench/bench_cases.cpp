@@ -103,13 +103,18 @@ io::Case bed_3d(int tiles) {
   return c;
 }
 
+/// The settled linear 2D bed; also the start of the from_settled_linear cases.
+BenchCase settled_2d() {
+  return {"settled-2d",
+          "7000 Kuwagi shots settled in the 15.3 mm 2D column (linear spring, k = 800 N/m)",
+          [] { return bed_2d(false, 1.01, 0.0, 1); }, 20000, 20000};
+}
+
 }  // namespace
 
 std::vector<BenchCase> all_bench_cases() {
   std::vector<BenchCase> out;
-  out.push_back({"settled-2d",
-                 "7000 Kuwagi shots settled in the 15.3 mm 2D column (linear spring, k = 800 N/m)",
-                 [] { return bed_2d(false, 1.01, 0.0, 1); }, 20000, 20000});
+  out.push_back(settled_2d());
   out.push_back({"agitated-2d",
                  "the same bed loosened and given random 0.5 m/s velocities: frequent neighbour "
                  "rebuilds (fluidized-bed regime)",
@@ -173,11 +178,7 @@ dem::DemSystem relax_from_settled_linear(const BenchCase& c, const dem::DemSyste
 dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
   if (c.from_settled_linear) {
     // Settle with the linear spring (cheap at 1e-6 s), then switch the law and relax.
-    io::Case lin = bed_2d(false, 1.01, 0.0, 1);
-    lin.simulation.threads = threads;
-    dem::DemSystem settled = sim::build_dem_system(lin);
-    advance_bench(settled, c, 20000, "while settling with the linear spring");
-    return relax_from_settled_linear(c, settled, threads);
+    return relax_from_settled_linear(c, prepare_bench_system(settled_2d(), threads), threads);
   }
   if (c.tiles <= 1) {
     io::Case cfg = c.make_config();

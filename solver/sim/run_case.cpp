@@ -173,6 +173,20 @@ void add_bed_snapshot(const io::Case& c, const io::ParticleSnapshot& p,
                      "x [m]", "y [m]", false, false, std::move(lines)});
 }
 
+/// Rethrows the exception in flight; a ParticleDivergence gains the case keys that
+/// set the time step.
+[[noreturn]] void rethrow_with_case_keys(const io::Case& c) {
+  try {
+    throw;
+  } catch (const ParticleDivergence& e) {
+    throw ParticleDivergence(fmt::format(
+        "run '{}': {}. Lower simulation.time_step (now {:.6g} s) or raise "
+        "simulation.min_steps_per_contact (now {:.6g}; the check it sets uses one collision, "
+        "a packed bed's contacts act together)",
+        c.name, e.what(), c.simulation.time_step, c.simulation.min_steps_per_contact));
+  }
+}
+
 }  // namespace
 
 results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out_dir,
@@ -262,18 +276,11 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
                                           gas->last_pressure_drop())
                             : fmt::format("{} contacts", sys.contact_count()));
     }
-  } catch (const ParticleDivergence& e) {
-    if (snapshots) fs::remove_all(snap_stage);  // no partial output
-    if (options.progress) progress.stop(sys.time());
-    throw ParticleDivergence(fmt::format(
-        "run '{}': {}. Lower simulation.time_step (now {:.6g} s) or raise "
-        "simulation.min_steps_per_contact (now {:.6g}; the check it sets uses one collision, "
-        "a packed bed's contacts act together)",
-        c.name, e.what(), dt, c.simulation.min_steps_per_contact));
   } catch (...) {
+    // No partial output: the staged snapshots go, the progress line says "stopped".
     if (snapshots) fs::remove_all(snap_stage);
     if (options.progress) progress.stop(sys.time());
-    throw;
+    rethrow_with_case_keys(c);
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
