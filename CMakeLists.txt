@@ -63,7 +63,9 @@ fbvv_library(toml_input DIR toml_input DEPS toml11::toml11)
 
 # The solver, one library per module (layering is enforced by the link graph).
 fbvv_library(core     DIR solver/core     DEPS Eigen3::Eigen fmt::fmt)
-fbvv_library(io       DIR solver/io       DEPS fbvv_core fbvv_contact fbvv_results fbvv_toml_input toml11::toml11)
+# io also compiles the case face of the contact-law units (solver/laws/*.cpp); their
+# force-loop face is header-only, inlined by dem.
+fbvv_library(io       DIR solver/io solver/laws DEPS fbvv_core fbvv_contact fbvv_results fbvv_toml_input toml11::toml11)
 fbvv_library(contact  DIR solver/contact  DEPS fbvv_core)
 fbvv_library(dem      DIR solver/dem      DEPS fbvv_core fbvv_contact OpenMP::OpenMP_CXX)
 fbvv_library(analysis DIR solver/analysis DEPS fbvv_core GSL::gsl)

@@ -32,7 +32,7 @@ io::Case kuwagi_base(int dim, bool hertz) {
   c.contact.restitution = 0.9;
   c.contact.friction = INFINITY;  // Kuwagi assumption 7
   if (hertz) {
-    c.contact.model = io::ContactModel::hertz_mindlin;
+    c.contact.model = "hertz_mindlin";
     // Settled-bed impacts are slow: the reference collision is at the speed a shot
     // reaches falling one diameter (0.063 m/s), which the bed never exceeds by much.
     c.contact.reference_impact_velocity = std::sqrt(2 * 9.81 * kD);

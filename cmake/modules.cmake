@@ -1,9 +1,14 @@
-# fbvv_library(<name> DIR <folder> DEPS <targets...>)
-# One static library per folder: every .cpp directly in <folder> (and its
-# subfolders). A folder without sources yet becomes an INTERFACE library.
+# fbvv_library(<name> DIR <folder> [<folder>...] DEPS <targets...>)
+# One static library per folder: every .cpp in <folder> (and its subfolders); a
+# second folder is compiled into the same library (solver/laws with io: the case face
+# of the contact-law units). A folder without sources yet becomes an INTERFACE library.
 function(fbvv_library name)
-  cmake_parse_arguments(ARG "" "DIR" "DEPS" ${ARGN})
-  file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${ARG_DIR}/*.cpp)
+  cmake_parse_arguments(ARG "" "" "DIR;DEPS" ${ARGN})
+  set(_src)
+  foreach(_dir IN LISTS ARG_DIR)
+    file(GLOB_RECURSE _dir_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${_dir}/*.cpp)
+    list(APPEND _src ${_dir_src})
+  endforeach()
   if(_src)
     add_library(fbvv_${name} STATIC ${_src})
     target_include_directories(fbvv_${name} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

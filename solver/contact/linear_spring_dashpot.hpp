@@ -14,6 +14,19 @@
 
 namespace fbvv::contact {
 
+/// eta = 2 gamma sqrt(k m) [kg/s]: the dashpot of a spring k [N/m] with damping ratio
+/// gamma on mass m [kg] (K37).
+inline double linear_dashpot_coefficient(double gamma, double k, double m) {
+  return 2.0 * gamma * std::sqrt(k * m);
+}
+
+/// The two dashpot coefficients of one contact [kg/s]: they depend on the pair's masses
+/// only, so the force loop computes them once per pair of particle types.
+struct Dashpots {
+  double normal = 0;      ///< eta_n
+  double tangential = 0;  ///< eta_t
+};
+
 struct LinearSpringDashpotParams {
   double normal_stiffness = 0;      ///< k_n [N/m]
   double tangential_stiffness = 0;  ///< k_t [N/m]
@@ -34,21 +47,32 @@ class LinearSpringDashpot {
 
   /// Normal damping coefficient eta_n [kg/s] for a contact.
   double normal_damping(const ContactGeometry& g) const {
-    return 2.0 * gamma_n_ * std::sqrt(p_.normal_stiffness * damping_mass(g));
+    return linear_dashpot_coefficient(gamma_n_, p_.normal_stiffness, damping_mass(g));
   }
   double tangential_damping(const ContactGeometry& g) const {
-    return 2.0 * gamma_t_ * std::sqrt(p_.tangential_stiffness * damping_mass(g));
+    return linear_dashpot_coefficient(gamma_t_, p_.tangential_stiffness, damping_mass(g));
+  }
+  /// Both dashpots for a pair of masses m* and (m_i + m_j)/2 [kg].
+  Dashpots dashpots(double reduced_mass, double particle_mass) const {
+    const double m = p_.damping_uses_particle_mass ? particle_mass : reduced_mass;
+    return {linear_dashpot_coefficient(gamma_n_, p_.normal_stiffness, m),
+            linear_dashpot_coefficient(gamma_t_, p_.tangential_stiffness, m)};
   }
 
   /// Force on i; advances the tangential spring (stored per contact) by one step.
   ContactForce evaluate(const ContactGeometry& g, Vec3& tangential_spring, double dt) const {
+    return evaluate(g, dashpots(g.reduced_mass, g.particle_mass), tangential_spring, dt);
+  }
+  /// The same with the pair's dashpots given (computed once per type pair).
+  ContactForce evaluate(const ContactGeometry& g, const Dashpots& eta, Vec3& tangential_spring,
+                        double dt) const {
     ContactForce out;
     const Vec3& n = g.normal;
     const double vn = g.relative_velocity.dot(n);  // > 0 approaching
-    out.normal_force = p_.normal_stiffness * g.overlap + normal_damping(g) * vn;
+    out.normal_force = p_.normal_stiffness * g.overlap + eta.normal * vn;
     const Vec3 vt = g.relative_velocity - vn * n;
     advance_tangential_spring(tangential_spring, g, dt);
-    Vec3 ft = -p_.tangential_stiffness * tangential_spring - tangential_damping(g) * vt;
+    Vec3 ft = -p_.tangential_stiffness * tangential_spring - eta.tangential * vt;
     out.sliding = apply_coulomb_limit(ft, tangential_spring, p_.tangential_stiffness,
                                       p_.friction * std::abs(out.normal_force));
     out.tangential_force = ft;

@@ -48,7 +48,13 @@ class SinteringLinear {
   /// tangential spring and the neck state.
   SolidBridgeForce evaluate(const ContactGeometry& g, Vec3& tangential_spring, NeckState& s,
                             double time, double dt) const {
-    SolidBridgeForce out = bridge_.evaluate(g, tangential_spring, s, time, dt);
+    return evaluate(g, bridge_.spring().dashpots(g.reduced_mass, g.particle_mass),
+                    tangential_spring, s, time, dt);
+  }
+  /// The same with the pair's dashpots given (computed once per type pair).
+  SolidBridgeForce evaluate(const ContactGeometry& g, const Dashpots& eta, Vec3& tangential_spring,
+                            NeckState& s, double time, double dt) const {
+    SolidBridgeForce out = bridge_.evaluate(g, eta, tangential_spring, s, time, dt);
     if (range_ > 0.0 && -g.overlap <= range_) {
       const ContactForce fv =
           partner_ == BridgePartner::particle ? vdw_->evaluate(g) : vdw_->evaluate_wall(g);

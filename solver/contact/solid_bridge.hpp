@@ -183,6 +183,12 @@ class SolidBridge {
   /// force on i. Call it for every pair that is touching or has s.active().
   SolidBridgeForce evaluate(const ContactGeometry& g, Vec3& tangential_spring, NeckState& s,
                             double time, double dt) const {
+    return evaluate(g, spring_.dashpots(g.reduced_mass, g.particle_mass), tangential_spring, s,
+                    time, dt);
+  }
+  /// The same with the pair's dashpots given (computed once per type pair).
+  SolidBridgeForce evaluate(const ContactGeometry& g, const Dashpots& eta, Vec3& tangential_spring,
+                            NeckState& s, double time, double dt) const {
     const Vec3& n = g.normal;
     const double vn = g.relative_velocity.dot(n);  // > 0 approaching
     const bool touching = g.overlap > 0.0;
@@ -224,12 +230,12 @@ class SolidBridge {
 
     // Bulk spring–dashpot (both signs of the overlap while bonded).
     const auto& sp = spring_.params();
-    const double fn = sp.normal_stiffness * g.overlap + spring_.normal_damping(g) * vn;
+    const double fn = sp.normal_stiffness * g.overlap + eta.normal * vn;
     const Vec3 vt = g.relative_velocity - vn * n;
     const Vec3 vt_half = g.relative_velocity_half - g.relative_velocity_half.dot(n) * n;
     rotate_into_tangent_plane(tangential_spring, n);
     tangential_spring += vt_half * dt;
-    Vec3 ft = -sp.tangential_stiffness * tangential_spring - spring_.tangential_damping(g) * vt;
+    Vec3 ft = -sp.tangential_stiffness * tangential_spring - eta.tangential * vt;
 
     if (s.bonded) {
       const double area = neck_area(s.neck_radius);

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <tuple>
 #include <type_traits>
 
 namespace fbvv::dem {
@@ -28,23 +30,17 @@ DemSystem::DemSystem(ParticleStore particles, std::vector<Wall> walls, ContactLa
   // Laws acting at negative overlap (vdW up to h_max) widen the neighbour search. JKR
   // contacts form on touching (range 0); formed ones at negative overlap are kept in
   // the list by PairState::active().
-  list_settings_.interaction_range = std::visit(
-      [](const auto& laws) {
-        using L = std::decay_t<decltype(laws)>;
-        if constexpr (std::is_same_v<L, SinteringLaws> || std::is_same_v<L, JkrLaws>)
-          return laws.particle.range();
-        else
-          return 0.0;
+  // Laws acting at negative overlap (vdW up to h_max) widen the neighbour search; JKR
+  // contacts form on touching (range 0) and formed ones are kept by PairState::active().
+  std::visit(
+      [this](const auto& laws) {
+        using Unit = laws::UnitOf<typename std::decay_t<decltype(laws)>::model_type>;
+        list_settings_.interaction_range = Unit::range(laws.particle);
+        wall_range_ = Unit::range(laws.wall);
+        for (const auto& w : laws.walls) wall_range_ = std::max(wall_range_, Unit::range(w));
       },
       laws_);
-  wall_range_ = std::visit(
-      [](const auto& laws) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(laws)>, SinteringLaws>)
-          return laws.wall.range();
-        else
-          return 0.0;
-      },
-      laws_);
+  assign_particle_types();
   if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
   freeze_out_of_plane();
   compute_forces(0.0);  // forces, contacts and diagnostics are valid from t = 0
@@ -61,6 +57,7 @@ void DemSystem::freeze_out_of_plane() {
 }
 
 void DemSystem::invalidate() {
+  assign_particle_types();
   neighbors_.clear();
   max_displacement2_ = INFINITY;
   walls_.resize_history(particles_.size());
@@ -130,6 +127,7 @@ void DemSystem::handle_domain_exits() {
   neighbors_.remove_particles(keep);
   walls_.keep_particles(order, n);
   particles_.select(order);
+  assign_particle_types();
   std::vector<Vec3> moved(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) moved[k] = displacement_[order[k]];
   displacement_.swap(moved);
@@ -157,16 +155,45 @@ void DemSystem::build_wall_candidates() {
   }
 }
 
+void DemSystem::assign_particle_types() {
+  // A type is one (radius, mass, fixed) triple: every per-pair constant of a law is a
+  // function of the two types, so a table of them replaces the divisions and square
+  // roots per contact. Past kMaxParticleTypes (a continuous size distribution) the
+  // constants are computed per contact, from the same formulas.
+  const auto& p = particles_;
+  std::map<std::tuple<double, double, double>, std::uint32_t> seen;
+  particle_type_.resize(p.size());
+  type_representative_.clear();
+  for (std::size_t i = 0; i < p.size() && type_representative_.size() <= kMaxParticleTypes; ++i) {
+    const auto key = std::make_tuple(p.radius[i], p.mass[i], p.inverse_mass[i]);
+    const auto [it, added] = seen.emplace(key, static_cast<std::uint32_t>(seen.size()));
+    if (added) type_representative_.push_back(static_cast<std::uint32_t>(i));
+    particle_type_[i] = it->second;
+  }
+  if (type_representative_.size() > kMaxParticleTypes) type_representative_.clear();
+  ++type_generation_;
+}
+
+laws::PairMasses DemSystem::pair_masses(std::size_t i, std::size_t j) const {
+  const auto& p = particles_;
+  return laws::pair_masses(p.radius[i], p.mass[i], p.inverse_mass[i], p.radius[j], p.mass[j],
+                           p.inverse_mass[j]);
+}
+
 contact::ContactGeometry DemSystem::pair_geometry(std::size_t i, std::size_t j, const Vec3& d,
                                                   double dist) const {
+  return pair_geometry(i, j, d, dist, pair_masses(i, j));
+}
+
+contact::ContactGeometry DemSystem::pair_geometry(std::size_t i, std::size_t j, const Vec3& d,
+                                                  double dist, const laws::PairMasses& pm) const {
   const auto& p = particles_;
   contact::ContactGeometry g;
   g.normal = d / dist;
   g.overlap = p.radius[i] + p.radius[j] - dist;
-  const double inv_sum = p.inverse_mass[i] + p.inverse_mass[j];
-  g.reduced_mass = inv_sum > 0 ? 1.0 / inv_sum : 0.5 * (p.mass[i] + p.mass[j]);
-  g.particle_mass = 0.5 * (p.mass[i] + p.mass[j]);
-  g.reduced_radius = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+  g.reduced_mass = pm.reduced_mass;
+  g.particle_mass = pm.particle_mass;
+  g.reduced_radius = pm.reduced_radius;
   const Vec3 spin =
       p.radius[i] * p.angular_velocity_predicted[i] + p.radius[j] * p.angular_velocity_predicted[j];
   g.relative_velocity = p.velocity_predicted[i] - p.velocity_predicted[j] + spin.cross(g.normal);
@@ -181,9 +208,10 @@ contact::ContactGeometry DemSystem::wall_geometry(std::size_t i, const Wall& w,
   contact::ContactGeometry g;
   g.normal = -w.normal;
   g.overlap = p.radius[i] - distance;
-  g.reduced_mass = p.mass[i];
-  g.particle_mass = p.mass[i];
-  g.reduced_radius = p.radius[i];
+  const laws::PairMasses pm = laws::wall_masses(p.radius[i], p.mass[i]);
+  g.reduced_mass = pm.reduced_mass;
+  g.particle_mass = pm.particle_mass;
+  g.reduced_radius = pm.reduced_radius;
   g.relative_velocity = p.velocity_predicted[i] - w.velocity +
                         (p.radius[i] * p.angular_velocity_predicted[i]).cross(g.normal);
   g.relative_velocity_half =
@@ -191,19 +219,49 @@ contact::ContactGeometry DemSystem::wall_geometry(std::size_t i, const Wall& w,
   return g;
 }
 
-template <class Law>
-void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
+template <class Unit>
+const PairTable<Unit>& DemSystem::pair_table(const LawPair<typename Unit::Model>& laws) {
+  auto* table = std::get_if<PairTable<Unit>>(&tables_);
+  if (table != nullptr && table->generation == type_generation_) return *table;
+  PairTable<Unit> t;
+  t.generation = type_generation_;
+  t.types = type_representative_.size();
+  const auto& p = particles_;
+  t.pairs.resize(t.types * t.types);
+  for (std::size_t a = 0; a < t.types; ++a)
+    for (std::size_t b = 0; b < t.types; ++b) {
+      const laws::PairMasses pm = pair_masses(type_representative_[a], type_representative_[b]);
+      t.pairs[a * t.types + b] = {pm, Unit::coefficients(laws.particle, pm)};
+    }
+  const std::size_t n_walls = walls_.walls.size();
+  t.walls.resize(n_walls * t.types);
+  for (std::size_t w = 0; w < n_walls; ++w)
+    for (std::size_t a = 0; a < t.types; ++a) {
+      const std::size_t i = type_representative_[a];
+      const laws::PairMasses pm = laws::wall_masses(p.radius[i], p.mass[i]);
+      t.walls[w * t.types + a] = {pm, Unit::coefficients(laws.wall_law(w), pm)};
+    }
+  tables_ = std::move(t);
+  return std::get<PairTable<Unit>>(tables_);
+}
+
+template <class Model>
+void DemSystem::compute_forces(const LawPair<Model>& laws, double dt) {
+  using Unit = laws::UnitOf<Model>;
+  using Entry = typename PairTable<Unit>::Entry;
   auto& p = particles_;
   const std::size_t n = p.size();
   const double arm_shift = settings_.torque_arm_to_contact_point ? 0.5 : 0.0;
   const auto n_pairs = static_cast<std::ptrdiff_t>(neighbors_.pair_count());
   const PeriodicBox& box = settings_.box;
   const std::ptrdiff_t parallel_min = settings_.parallel_threshold;
-  constexpr bool kSintering = std::is_same_v<Law, contact::SinteringLinear>;
-  constexpr bool kJkr = std::is_same_v<Law, contact::JkrDem>;
+  const PairTable<Unit>& table = pair_table<Unit>(laws);
+  const std::size_t types = table.types;  // 0: constants per contact
+  const Model& law = laws.particle;
 
   // 1. Pair forces, one list entry at a time: each entry and its history belong to
-  //    exactly one iteration, so this loop has no write conflicts.
+  //    exactly one iteration, so this loop has no write conflicts. The law decides
+  //    which pairs act (the cheap test before the square root, the exact one after).
 #pragma omp parallel for schedule(static) if (n_pairs > parallel_min)
   for (std::ptrdiff_t k = 0; k < n_pairs; ++k) {
     const std::size_t i = neighbors_.owner(k);
@@ -214,81 +272,35 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
     const Vec3 d = box.separation(p.position[i], p.position[j]);
     const double rsum = p.radius[i] + p.radius[j];
     const double dist2 = d.squaredNorm();
-    if constexpr (kSintering) {
-      // Touching, within the vdW range, or held by a neck (also at negative overlap).
-      // Clearly out of reach and unbonded: no square root (the margin keeps the exact
-      // test below the one that decides every pair near the edge).
-      const double reach = rsum + laws.particle.range();
-      if (!state.neck.active() && dist2 > reach * reach * (1.0 + 1e-9)) {
+    if (Unit::out_of_reach(law, dist2, rsum, state)) {
+      if (state.active() || acting) {  // the interaction just ended
         if (state.active()) state.reset();
         out = PairForce{};
         acting = 0;
-        continue;
       }
-      const double dist = std::sqrt(dist2);
-      if (!laws.particle.acts(dist - rsum, state.neck)) {
-        if (state.active()) state.reset();
-        out = PairForce{};
-        acting = 0;
-        continue;
-      }
-      const contact::ContactGeometry g = pair_geometry(i, j, d, dist);
-      const contact::SolidBridgeForce f =
-          laws.particle.evaluate(g, state.tangential_spring, state.neck, time_, dt);
-      state.in_contact = g.overlap > 0.0;
-      out.force = f.contact.force;
-      out.n_cross_ft = g.normal.cross(f.contact.tangential_force);
-      out.overlap = g.overlap;
-      out.normal_force = f.contact.normal_force;
-      acting = out.overlap != 0;
-    } else if constexpr (kJkr) {
-      // Touching, or a formed JKR contact stretched no further than delta_c.
-      if (dist2 >= rsum * rsum && !state.jkr.in_contact) {
-        if (state.active()) {
-          state.reset();
-          out = PairForce{};
-          acting = 0;
-        }
-        continue;
-      }
-      const double dist = std::sqrt(dist2);
-      const double r_star = p.radius[i] * p.radius[j] / rsum;
-      if (!laws.particle.acts(rsum - dist, r_star, state.jkr)) {  // the contact just broke
-        state.reset();
-        out = PairForce{};
-        acting = 0;
-        continue;
-      }
-      contact::ContactGeometry g = pair_geometry(i, j, d, dist);
-      g.first_step = !state.jkr.in_contact;
-      const contact::ContactForce f =
-          laws.particle.evaluate(g, state.tangential_spring, state.jkr, dt);
-      state.in_contact = g.overlap > 0.0;
-      out.force = f.force;
-      out.n_cross_ft = g.normal.cross(f.tangential_force);
-      out.overlap = g.overlap;
-      out.normal_force = f.normal_force;
-      acting = out.overlap != 0;
-    } else {
-      if (dist2 >= rsum * rsum) {
-        if (state.in_contact) {  // the contact just ended
-          state.reset();
-          out = PairForce{};
-          acting = 0;
-        }
-        continue;
-      }
-      const double dist = std::sqrt(dist2);
-      contact::ContactGeometry g = pair_geometry(i, j, d, dist);
-      g.first_step = !state.in_contact;
-      const contact::ContactForce f = laws.particle.evaluate(g, state.tangential_spring, dt);
-      state.in_contact = true;
-      out.force = f.force;
-      out.n_cross_ft = g.normal.cross(f.tangential_force);
-      out.overlap = g.overlap;
-      out.normal_force = f.normal_force;
-      acting = out.overlap != 0;
+      continue;
     }
+    const double dist = std::sqrt(dist2);
+    Entry local;
+    if (types == 0) {
+      local.masses = pair_masses(i, j);
+      local.coefficients = Unit::coefficients(law, local.masses);
+    }
+    const Entry& e =
+        types != 0 ? table.pairs[particle_type_[i] * types + particle_type_[j]] : local;
+    if (!Unit::interacts(law, rsum - dist, e.masses.reduced_radius, state)) {
+      if (state.active()) state.reset();
+      out = PairForce{};
+      acting = 0;
+      continue;
+    }
+    contact::ContactGeometry g = pair_geometry(i, j, d, dist, e.masses);
+    const contact::ContactForce f = Unit::force(law, e.coefficients, g, state, time_, dt);
+    out.force = f.force;
+    out.n_cross_ft = g.normal.cross(f.tangential_force);
+    out.overlap = g.overlap;
+    out.normal_force = f.normal_force;
+    acting = out.overlap != 0;
   }
 
   // 2. Gather per particle in a fixed order (row entries, then transposed entries),
@@ -330,7 +342,7 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
   const double time_next = time_;
   for (std::size_t w = 0; w < walls_.walls.size(); ++w) {
     const Wall& wall = walls_.walls[w];
-    const Law& wall_law = laws.wall_law(w);
+    const Model& wall_law = laws.wall_law(w);
     const std::vector<std::uint32_t>& candidates = wall_candidates_[w];
     const auto n_candidates = static_cast<std::ptrdiff_t>(candidates.size());
 #pragma omp parallel for schedule(static) if (n_candidates > parallel_min)
@@ -339,59 +351,28 @@ void DemSystem::compute_forces(const LawPair<Law>& laws, double dt) {
       PairState& state = walls_.state[w * n + i];
       PairForce& out = wall_force_[w * n + i];
       const double distance = wall.distance(p.position[i], time_next);
-      double overlap = 0;
-      if constexpr (kSintering) {
-        if (!wall_law.acts(distance - p.radius[i], state.neck)) {
-          if (state.active()) state.reset();
-          out = PairForce{};
-          continue;
-        }
-        const contact::ContactGeometry g = wall_geometry(i, wall, distance);
-        const contact::SolidBridgeForce cf =
-            wall_law.evaluate(g, state.tangential_spring, state.neck, time_next, dt);
-        state.in_contact = g.overlap > 0.0;
-        out.force = cf.contact.force;
-        out.n_cross_ft = g.normal.cross(cf.contact.tangential_force);
-        out.overlap = overlap = g.overlap;
-        out.normal_force = cf.contact.normal_force;
-      } else if constexpr (kJkr) {
-        if (!wall_law.acts(p.radius[i] - distance, p.radius[i], state.jkr)) {
-          if (state.active()) {
-            state.reset();
-            out = PairForce{};
-          }
-          continue;
-        }
-        contact::ContactGeometry g = wall_geometry(i, wall, distance);
-        g.first_step = !state.jkr.in_contact;
-        const contact::ContactForce cf =
-            wall_law.evaluate(g, state.tangential_spring, state.jkr, dt);
-        state.in_contact = g.overlap > 0.0;
-        out.force = cf.force;
-        out.n_cross_ft = g.normal.cross(cf.tangential_force);
-        out.overlap = overlap = g.overlap;
-        out.normal_force = cf.normal_force;
-      } else {
-        if (distance >= p.radius[i]) {
-          if (state.in_contact) {  // the contact just ended
-            state.reset();
-            out = PairForce{};
-          }
-          continue;
-        }
-        contact::ContactGeometry g = wall_geometry(i, wall, distance);
-        g.first_step = !state.in_contact;
-        const contact::ContactForce cf = wall_law.evaluate(g, state.tangential_spring, dt);
-        state.in_contact = true;
-        out.force = cf.force;
-        out.n_cross_ft = g.normal.cross(cf.tangential_force);
-        out.overlap = overlap = g.overlap;
-        out.normal_force = cf.normal_force;
+      if (!Unit::interacts(wall_law, p.radius[i] - distance, p.radius[i], state)) {
+        if (state.active()) state.reset();
+        out = PairForce{};
+        continue;
       }
+      Entry local;
+      if (types == 0) {
+        local.masses = laws::wall_masses(p.radius[i], p.mass[i]);
+        local.coefficients = Unit::coefficients(wall_law, local.masses);
+      }
+      const Entry& e = types != 0 ? table.walls[w * types + particle_type_[i]] : local;
+      contact::ContactGeometry g = wall_geometry(i, wall, distance);
+      const contact::ContactForce cf =
+          Unit::force(wall_law, e.coefficients, g, state, time_next, dt);
+      out.force = cf.force;
+      out.n_cross_ft = g.normal.cross(cf.tangential_force);
+      out.overlap = g.overlap;
+      out.normal_force = cf.normal_force;
       Vec3& f = p.force[i];
       Vec3& t = p.torque[i];
       f += out.force;
-      t += (p.radius[i] - arm_shift * overlap) * out.n_cross_ft;
+      t += (p.radius[i] - arm_shift * out.overlap) * out.n_cross_ft;
       if (two_d) {
         f.z() = 0;
         t.x() = t.y() = 0;
@@ -506,19 +487,19 @@ void DemSystem::advance(std::size_t n_steps) {
   for (std::size_t s = 0; s < n_steps; ++s) step();
 }
 
-template <class Law>
-double DemSystem::elastic_energy(const LawPair<Law>& laws) const {
+template <class Model>
+double DemSystem::elastic_energy(const LawPair<Model>& laws) const {
+  using Unit = laws::UnitOf<Model>;
   const auto& p = particles_;
   double e = 0;
   for (std::size_t k = 0; k < neighbors_.pair_count(); ++k) {
     if (pair_force_.size() <= k) continue;
     // Bonded necks and formed JKR contacts also store energy at negative overlap.
-    const bool held = neighbors_.state(k).neck.bonded || neighbors_.state(k).jkr.in_contact;
-    if (pair_force_[k].overlap <= 0 && !held) continue;
+    const PairState& st = neighbors_.state(k);
+    if (pair_force_[k].overlap <= 0 && !st.neck.bonded && !st.jkr.in_contact) continue;
     const std::size_t i = neighbors_.owner(k), j = neighbors_.partner(k);
     const Vec3 d = settings_.box.separation(p.position[i], p.position[j]);
-    const auto g = pair_geometry(i, j, d, d.norm());
-    e += laws.elastic_energy(g, neighbors_.state(k).tangential_spring, -1);
+    e += Unit::elastic_energy(laws.particle, pair_geometry(i, j, d, d.norm()), st);
   }
   const std::size_t n = p.size();
   for (std::size_t w = 0; w < walls_.walls.size(); ++w)
@@ -526,8 +507,7 @@ double DemSystem::elastic_energy(const LawPair<Law>& laws) const {
       const double distance = walls_.walls[w].distance(p.position[i], time_);
       const PairState& st = walls_.state[w * n + i];
       if (distance >= p.radius[i] && !st.neck.bonded && !st.jkr.in_contact) continue;
-      const auto g = wall_geometry(i, walls_.walls[w], distance);
-      e += laws.elastic_energy(g, walls_.state[w * n + i].tangential_spring, static_cast<int>(w));
+      e += Unit::elastic_energy(laws.wall_law(w), wall_geometry(i, walls_.walls[w], distance), st);
     }
   return e;
 }

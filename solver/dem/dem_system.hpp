@@ -17,12 +17,13 @@
 
 #include "solver/contact/contact_geometry.hpp"
 #include "solver/core/error.hpp"
-#include "solver/dem/contact_laws.hpp"
 #include "solver/dem/domain_exit.hpp"
 #include "solver/dem/neighbor_list.hpp"
+#include "solver/dem/pair_table.hpp"
 #include "solver/dem/particle_store.hpp"
 #include "solver/dem/periodic_box.hpp"
 #include "solver/dem/walls.hpp"
+#include "solver/laws/registry.hpp"
 
 namespace fbvv::dem {
 
@@ -84,6 +85,8 @@ class DemSystem {
   void invalidate();
   const NeighborList& neighbors() const { return neighbors_; }
   const WallSet& walls() const { return walls_; }
+  /// The contact laws the system runs.
+  const ContactLaws& laws() const { return laws_; }
   const PairForce& pair_force(std::size_t k) const { return pair_force_[k]; }
   const PairForce& wall_force(std::size_t w, std::size_t i) const {
     return wall_force_[w * particles_.size() + i];
@@ -108,10 +111,16 @@ class DemSystem {
  private:
   /// Forces at the current state; history (tangential springs) advances by spring_dt
   /// (0 for the evaluation of an initial state).
-  template <class Law>
-  void compute_forces(const LawPair<Law>& laws, double spring_dt);
-  template <class Law>
-  double elastic_energy(const LawPair<Law>& laws) const;
+  template <class Model>
+  void compute_forces(const LawPair<Model>& laws, double spring_dt);
+  template <class Model>
+  double elastic_energy(const LawPair<Model>& laws) const;
+  /// The law's per-type-pair constants, rebuilt when the particle types changed.
+  template <class Unit>
+  const PairTable<Unit>& pair_table(const LawPair<typename Unit::Model>& laws);
+  /// Groups the particles by (radius, mass, fixed); none past kMaxParticleTypes.
+  void assign_particle_types();
+  laws::PairMasses pair_masses(std::size_t i, std::size_t j) const;
   void compute_forces(double spring_dt);
   template <int kDim>
   double kick_drift(double h, double dt);  ///< returns the largest displacement^2
@@ -128,6 +137,8 @@ class DemSystem {
   void build_wall_candidates();
   contact::ContactGeometry pair_geometry(std::size_t i, std::size_t j, const Vec3& d,
                                          double dist) const;
+  contact::ContactGeometry pair_geometry(std::size_t i, std::size_t j, const Vec3& d, double dist,
+                                         const laws::PairMasses& pm) const;
   contact::ContactGeometry wall_geometry(std::size_t i, const Wall& w, double distance) const;
 
   ParticleStore particles_;
@@ -146,6 +157,13 @@ class DemSystem {
   std::vector<Vec3> displacement_;  ///< drift since the last neighbour build [m]
   double max_displacement2_ = INFINITY;  ///< max |displacement|^2; inf forces a build
   std::vector<DomainExitEvent> outlet_exits_;
+  /// Up to this many particle types the law constants come from a table (64^2 pairs
+  /// stay in cache); a continuous size distribution computes them per contact.
+  static constexpr std::size_t kMaxParticleTypes = 64;
+  std::vector<std::uint32_t> particle_type_;        ///< per particle
+  std::vector<std::uint32_t> type_representative_;  ///< a particle of each type; empty: no table
+  std::uint64_t type_generation_ = 0;
+  laws::RegisteredLaws::Map<PairTable> tables_;
   double time_ = 0;
   std::size_t steps_ = 0;
 };

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "solver/dem/pair_state.hpp"
+#include "solver/laws/pair_state.hpp"
 #include "solver/dem/particle_store.hpp"
 #include "solver/dem/periodic_box.hpp"
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "solver/core/vec.hpp"
-#include "solver/dem/pair_state.hpp"
+#include "solver/laws/pair_state.hpp"
 
 namespace fbvv::dem {
 

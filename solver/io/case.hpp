@@ -57,8 +57,6 @@ struct Material {
   double poisson_ratio = 0.3;  ///< nu in [0, 0.5)
 };
 
-enum class ContactModel { linear_spring_dashpot, hertz_mindlin, jkr };
-
 /// Which JKR energy the case gives: the surface energy Gamma of each surface (work of
 /// adhesion w = 2 Gamma; the printed S2/EDEM force law) or w itself (the printed
 /// pull-off force 1.5 pi Gamma R*); see contact::JkrEnergyConvention.
@@ -74,7 +72,10 @@ enum class DampingMass { reduced, particle };
 enum class TorqueArm { radius, contact_point };
 
 struct ContactSettings {
-  ContactModel model = ContactModel::linear_spring_dashpot;
+  /// contact.model: a registered contact law (solver/laws/registry.hpp: "linear",
+  /// "hertz_mindlin", "jkr"); with [sintering] or [cohesion] "linear" runs the
+  /// sintering unit.
+  std::string model = "linear";
   // Linear spring–dashpot (Tsuji; Kuwagi K34–K37)
   double normal_stiffness = 0;      ///< k_n [N/m] > 0
   double tangential_stiffness = 0;  ///< k_t [N/m] >= 0 (default 2/7 k_n)

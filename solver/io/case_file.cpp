@@ -17,6 +17,7 @@
 #include "solver/io/case_validation.hpp"
 #include "solver/io/gas_section.hpp"
 #include "solver/io/toml_reader.hpp"
+#include "solver/laws/registry.hpp"
 #include "toml_input/hardened_toml.hpp"
 
 namespace fbvv::io {
@@ -179,73 +180,10 @@ std::vector<PlaneWall> read_walls(TableReader& root, int dimension) {
   return walls;
 }
 
-const std::vector<std::string> kModels = {"linear", "hertz_mindlin", "jkr"};
-
-/// JKR keys (contact.model = "jkr"): the energy as surface_energy (Gamma, w = 2 Gamma)
-/// or work_of_adhesion (w), exactly one; walls_cohesive. Other models forbid them.
-void read_jkr_keys(TableReader& t, ContactSettings& c, const std::string& model) {
-  if (c.model != ContactModel::jkr) {
-    const std::string jkr_only = fmt::format(
-        "it belongs to the JKR adhesive contact (contact.model = \"jkr\"); this case uses "
-        "\"{}\"",
-        model);
-    for (const char* k : {"surface_energy", "work_of_adhesion", "walls_cohesive"})
-      t.forbid(k, jkr_only);
-    return;
-  }
-  const auto gamma = t.number("surface_energy");
-  const auto w = t.number("work_of_adhesion");
-  if (gamma && w)
-    t.fail("work_of_adhesion",
-           "both surface_energy and work_of_adhesion are given; give exactly one (the work "
-           "of adhesion is w = 2 surface_energy)");
-  if (!gamma && !w)
-    t.missing("surface_energy",
-              "the surface energy Gamma [J/m^2] of each surface (w = 2 Gamma), or "
-              "work_of_adhesion w [J/m^2]");
-  c.jkr_energy = gamma ? *gamma : *w;
-  c.jkr_energy_input = gamma ? JkrEnergyInput::surface_energy : JkrEnergyInput::work_of_adhesion;
-  c.walls_cohesive = t.boolean("walls_cohesive").value_or(false);
-}
-
 ContactSettings read_contact(TableReader t) {
   ContactSettings c;
-  const std::string model = t.choice("model", kModels, "linear");
-  c.model = model == "linear"          ? ContactModel::linear_spring_dashpot
-            : model == "hertz_mindlin" ? ContactModel::hertz_mindlin
-                                       : ContactModel::jkr;
-  const std::string linear_only =
-      "it belongs to the linear spring-dashpot (contact.model = "
-      "\"linear\"); this case uses \"" +
-      model + "\"";
-  if (c.model == ContactModel::linear_spring_dashpot) {
-    c.normal_stiffness =
-        t.required_number("normal_stiffness", "k_n [N/m] of the linear spring-dashpot");
-    c.tangential_stiffness =
-        t.number("tangential_stiffness").value_or(2.0 / 7.0 * c.normal_stiffness);
-    if (auto et = t.number("tangential_restitution")) {
-      if (!(*et > 0 && *et <= 1))
-        t.fail("tangential_restitution",
-               fmt::format("found {:.6g}; allowed: 0 < e_t <= 1 (leave unset for the value of "
-                           "restitution)",
-                           *et));
-      c.tangential_restitution = *et;
-    }
-    const std::string dm = t.choice("damping_mass", {"reduced", "particle"}, "reduced");
-    c.damping_mass = dm == "reduced" ? DampingMass::reduced : DampingMass::particle;
-    t.forbid("reference_impact_velocity",
-             "it sets the Hertz stability check (contact.model = \"hertz_mindlin\" or \"jkr\"); "
-             "the linear contact duration does not depend on the impact speed");
-  } else {
-    t.forbid("normal_stiffness",
-             linear_only + " (Hertz stiffness comes from material.youngs_modulus)");
-    t.forbid("tangential_stiffness", linear_only);
-    t.forbid("tangential_restitution", linear_only);
-    t.forbid("damping_mass", linear_only + " (Hertz-Mindlin and JKR damp with m*)");
-    c.reference_impact_velocity =
-        t.number("reference_impact_velocity").value_or(c.reference_impact_velocity);
-  }
-  read_jkr_keys(t, c, model);
+  c.model = t.choice("model", laws::contact_model_names(), "linear");
+  laws::read_contact_law_keys(c.model, t, c);  // the law's own keys; the others' refused
   c.restitution = t.required_number("restitution", "the coefficient of restitution e, 0 < e <= 1");
   c.friction =
       t.required_number("friction", "the friction coefficient mu >= 0, or inf", Infinity::allowed);
@@ -263,15 +201,14 @@ ContactSettings read_contact(TableReader t) {
   return c;
 }
 
-Material read_material(TableReader t, ContactModel model) {
+Material read_material(TableReader t, const std::string& model) {
   Material m;
   m.density = t.required_number("density", "the particle density [kg/m^3]");
   if (auto e = t.number("youngs_modulus")) {
     m.youngs_modulus = *e;
-  } else if (model != ContactModel::linear_spring_dashpot) {
+  } else if (laws::needs_youngs_modulus(model)) {
     t.missing("youngs_modulus",
-              fmt::format("Young's modulus E [Pa], needed by contact.model = \"{}\"",
-                          model == ContactModel::jkr ? "jkr" : "hertz_mindlin"));
+              fmt::format("Young's modulus E [Pa], needed by contact.model = \"{}\"", model));
   }
   m.poisson_ratio = t.number("poisson_ratio").value_or(m.poisson_ratio);
   t.finish();

@@ -2,7 +2,7 @@
 // docs/case-format.md, "Validation").
 #include "solver/io/case_validation.hpp"
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,98 +12,21 @@
 #include "results/bounded_file_read.hpp"
 #include "solver/core/constants.hpp"
 #include "solver/core/error.hpp"
+#include "solver/io/case_checker.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/io/contact_time_scale.hpp"
 #include "solver/io/overlap_check.hpp"
 #include "solver/io/resource_estimate.hpp"
 #include "solver/io/size_distribution.hpp"
+#include "solver/laws/registry.hpp"
 
 namespace fbvv::io {
 namespace {
 
 constexpr const char* kAxis[3] = {"x", "y", "z"};
-constexpr double kSmallestParticleSize = 1e-9;  ///< [m]
-constexpr double kLargestParticleSize = 1e3;    ///< [m]
-
-std::string num(double x) {
-  return fmt::format("{:.6g}", x);
-}
-std::string vec(const Vec3& v) {
-  return fmt::format("[{:.6g}, {:.6g}, {:.6g}]", v[0], v[1], v[2]);
-}
-bool finite(const Vec3& v) {
-  return v.allFinite();
-}
-
-/// Raises errors that name the TOML key and, for cases read from a file, its line.
-class Checker {
- public:
-  Checker(const Case& c, const SourceMap* sources) : c_(c), sources_(sources) {}
-
-  [[noreturn]] void fail(const std::string& key, std::string what,
-                         const std::vector<std::string>& also = {},
-                         const std::vector<std::string>& hints = {}) const {
-    if (sources_ == nullptr) {
-      const std::string origin = !c_.source_path.empty() ? c_.source_path
-                                 : c_.name.empty()       ? std::string("case (built in code)")
-                                                         : fmt::format("case \"{}\"", c_.name);
-      throw InputError(input_error_message(origin, key, what, {}, hints));
-    }
-    std::vector<ErrorPoint> points;
-    std::string shown_key = key;
-    const auto at = sources_->locate(key);
-    if (at.entry != nullptr) {
-      if (at.exact && !at.entry->written_key.empty()) shown_key = at.entry->written_key;
-      points.push_back({at.entry->node, at.exact ? "here" : "in this table"});
-    }
-    if (!at.exact) what += " (the key is not in the file: this is its default value)";
-    for (const auto& k : also) {
-      const auto other = sources_->locate(k);
-      if (other.entry != nullptr) points.push_back({other.entry->node, "and " + k + " here"});
-    }
-    throw InputError(input_error_message(sources_->origin(), shown_key, what, points, hints));
-  }
-
-  void require(bool ok, const std::string& key, const std::string& what) const {
-    if (!ok) fail(key, what);
-  }
-  void positive(double x, const std::string& key, const std::string& what) const {
-    require(std::isfinite(x) && x > 0, key,
-            fmt::format("{} must be a finite number > 0, found {}", what, num(x)));
-  }
-  /// A particle radius or diameter [m] within the range the contact laws and the
-  /// double-precision masses represent (below a nanometre a sphere's mass underflows
-  /// toward zero long before any continuum contact law applies).
-  void particle_size(double x, const std::string& key, const std::string& what) const {
-    positive(x, key, what);
-    require(x >= kSmallestParticleSize && x <= kLargestParticleSize, key,
-            fmt::format("{} is {} m, outside the range this solver handles; allowed: {} m to "
-                        "{} m",
-                        what, num(x), num(kSmallestParticleSize), num(kLargestParticleSize)));
-  }
-  void finite_vec(const Vec3& v, const std::string& key) const {
-    require(finite(v), key, fmt::format("components must be finite, found {}", vec(v)));
-  }
-  /// 2D cases are one layer in the x–y plane: z components must vanish.
-  void planar(const Vec3& v, const std::string& key, const std::string& what) const {
-    if (c_.simulation.dimension == 2 && v[2] != 0.0)
-      fail(key, fmt::format("{} has z component {} in a 2D case (simulation.dimension = 2: "
-                            "particles move in the x-y plane, every z component must be 0)",
-                            what, num(v[2])));
-  }
-  /// n = x / dt must be a whole number of steps (to rounding of the decimal inputs).
-  void whole_steps(double x, const std::string& key) const {
-    const double n = x / c_.simulation.time_step;
-    if (std::abs(n - std::round(n)) > 1e-9 + 1e-12 * n)
-      fail(key, fmt::format("{} s is not a whole number of time steps: {} / simulation.time_step "
-                            "= {:.10g} steps; allowed: an integer multiple of time_step = {} s",
-                            num(x), num(x), n, num(c_.simulation.time_step)));
-  }
-
- private:
-  const Case& c_;
-  const SourceMap* sources_;
-};
+using detail::finite;
+using detail::num;
+using detail::vec;
 
 void check_name(const Case& c, const Checker& ck) {
   if (c.name.empty()) return;
@@ -197,10 +120,7 @@ void check_wall_name_and_material(const Case& c, const PlaneWall& w, const std::
              fmt::format("\"{}\" is not allowed: the name labels wall-force output columns; use "
                          "letters, digits, '-', '_' and '.'",
                          w.name));
-  if (w.material == WallMaterial::rigid) return;
-  ck.require(c.contact.model != ContactModel::linear_spring_dashpot, p + ".material",
-             "a wall of finite stiffness needs contact.model = \"hertz_mindlin\" or \"jkr\" "
-             "(the linear law's stiffness is contact.normal_stiffness, for walls too)");
+  // Whether the law admits a wall of finite stiffness: the law's own check.
   if (w.material != WallMaterial::own) return;
   ck.require(w.youngs_modulus > 0 && !std::isnan(w.youngs_modulus), p + ".youngs_modulus",
              fmt::format("found {}; allowed: a Young's modulus > 0 [Pa] (inf: rigid)",
@@ -242,10 +162,6 @@ void check_material(const Case& c, const Checker& ck) {
   ck.positive(m.density, "material.density", "the particle density [kg/m^3]");
   ck.require(std::isfinite(m.youngs_modulus) && m.youngs_modulus >= 0, "material.youngs_modulus",
              fmt::format("found {}; allowed: a Young's modulus > 0 [Pa]", num(m.youngs_modulus)));
-  if (c.contact.model != ContactModel::linear_spring_dashpot)
-    ck.require(m.youngs_modulus > 0, "material.youngs_modulus",
-               fmt::format("contact.model = \"{}\" needs a Young's modulus > 0 [Pa]",
-                           c.contact.model == ContactModel::jkr ? "jkr" : "hertz_mindlin"));
   ck.require(std::isfinite(m.poisson_ratio) && m.poisson_ratio >= 0 && m.poisson_ratio < 0.5,
              "material.poisson_ratio",
              fmt::format("found {}; allowed: 0 <= nu < 0.5", num(m.poisson_ratio)));
@@ -253,32 +169,11 @@ void check_material(const Case& c, const Checker& ck) {
 
 void check_contact(const Case& c, const Checker& ck) {
   const auto& k = c.contact;
-  if (k.model == ContactModel::linear_spring_dashpot) {
-    ck.positive(k.normal_stiffness, "contact.normal_stiffness", "the normal stiffness k_n [N/m]");
-    ck.require(std::isfinite(k.tangential_stiffness) && k.tangential_stiffness >= 0,
-               "contact.tangential_stiffness",
-               fmt::format("found {}; allowed: k_t >= 0 [N/m] (default 2/7 k_n)",
-                           num(k.tangential_stiffness)));
-    ck.require(std::isnan(k.tangential_restitution)
-                   ? false
-                   : (k.tangential_restitution < 0 ||
-                      (k.tangential_restitution > 0 && k.tangential_restitution <= 1)),
-               "contact.tangential_restitution",
-               fmt::format("found {}; allowed: 0 < e_t <= 1 (or unset: same as restitution)",
-                           num(k.tangential_restitution)));
-  } else if (k.damping_mass == DampingMass::particle) {
-    ck.fail("contact.damping_mass",
-            "\"particle\" applies to the linear spring-dashpot (Kuwagi K37) only; "
-            "Hertz-Mindlin and JKR damp with m*");
-  }
-  if (k.model == ContactModel::jkr) {
-    const bool gamma = k.jkr_energy_input == JkrEnergyInput::surface_energy;
-    ck.require(std::isfinite(k.jkr_energy) && k.jkr_energy > 0,
-               gamma ? "contact.surface_energy" : "contact.work_of_adhesion",
-               fmt::format("found {}; allowed: {} > 0 [J/m^2] (without adhesion use "
-                           "contact.model = \"hertz_mindlin\")",
-                           num(k.jkr_energy), gamma ? "Gamma" : "w"));
-  }
+  const auto models = laws::contact_model_names();
+  ck.require(
+      std::find(models.begin(), models.end(), k.model) != models.end(), "contact.model",
+      fmt::format("\"{}\" is not a contact law; allowed: {}", k.model, fmt::join(models, ", ")));
+  laws::check_contact_law(c, ck);  // the law's own keys and what it needs
   ck.require(std::isfinite(k.restitution) && k.restitution > 0 && k.restitution <= 1,
              "contact.restitution",
              fmt::format("found {}; allowed: 0 < e <= 1", num(k.restitution)));
@@ -287,15 +182,12 @@ void check_contact(const Case& c, const Checker& ck) {
       fmt::format("found {}; allowed: mu >= 0, or inf (contacts never slide)", num(k.friction)));
   ck.require(!std::isnan(k.wall_friction), "contact.wall_friction",
              "found nan; allowed: mu >= 0, or inf (or unset: same as friction)");
-  ck.require(std::isfinite(k.reference_impact_velocity) && k.reference_impact_velocity > 0,
-             "contact.reference_impact_velocity",
-             fmt::format("found {}; allowed: a speed > 0 [m/s]", num(k.reference_impact_velocity)));
 }
 
 void check_sintering(const Case& c, const Checker& ck) {
   const auto& s = c.sintering;
   if (!s.enabled) return;
-  ck.require(c.contact.model == ContactModel::linear_spring_dashpot, "sintering.enabled",
+  ck.require(c.contact.model == laws::SinteringLaw::kModel, "sintering.enabled",
              "sintering needs contact.model = \"linear\" (the bonded contact is Kuwagi's "
              "linear spring-dashpot, K34-K37)");
   ck.require(c.material.youngs_modulus > 0, "material.youngs_modulus",
@@ -325,7 +217,7 @@ void check_sintering(const Case& c, const Checker& ck) {
 void check_cohesion(const Case& c, const Checker& ck) {
   const auto& h = c.cohesion;
   if (h.model == CohesionModel::none) return;
-  ck.require(c.contact.model == ContactModel::linear_spring_dashpot, "cohesion.model",
+  ck.require(c.contact.model == laws::SinteringLaw::kModel, "cohesion.model",
              "van der Waals cohesion is available with contact.model = \"linear\" only");
   if (h.bond_number >= 0 || h.hamaker_constant < 0) {
     ck.require(std::isfinite(h.bond_number) && h.bond_number >= 0, "cohesion.bond_number",

@@ -28,6 +28,16 @@ struct ContactTimeScale {
   std::string formula;         ///< the formula with its numbers
 };
 
+/// One candidate collision of a case: a moving body i (radius r_i) and its partner j.
+struct Collision {
+  std::string what;       ///< e.g. "two moving particles of radius ..."
+  double reduced_mass;    ///< m* as the DEM computes it (fixed partner: m_i) [kg]
+  double reduced_radius;  ///< R* [m]
+  double damping_mass;    ///< the smaller mass of the two, for the "particle" reading [kg]
+  bool wall;              ///< rigid partner with no elastic compliance (Hertz E*)
+  double approach_speed;  ///< upper bound at t = 0 [m/s]
+};
+
 /// The shortest collision of a case whose particle, material and contact values are
 /// valid (validate_case checks them first). nullopt when the case cannot have a
 /// collision (fewer than two bodies that can meet, or no moving particle).

@@ -1,4 +1,5 @@
 // Run cost estimate and limits (see resource_estimate.hpp).
+#include "solver/laws/registry.hpp"
 #include "solver/io/resource_estimate.hpp"
 
 #include <fmt/core.h>
@@ -31,8 +32,7 @@ constexpr double kBaseBytes = 64.0e6;
 constexpr double kMemoryPerValue = 8.0, kRowOverhead = 40.0, kTextPerValue = 25.0;
 
 bool writes_agglomerates(const Case& c) {
-  return c.sintering.enabled || c.cohesion.model != CohesionModel::none ||
-         c.contact.model == ContactModel::jkr || c.output.agglomerates;
+  return laws::forms_agglomerates(c) || c.output.agglomerates;
 }
 // One particle in an ASCII VTK snapshot (position, velocity, spin, radius, id, label).
 constexpr double kSnapshotBytesPerParticle = 180.0;

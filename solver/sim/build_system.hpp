@@ -3,11 +3,12 @@
 #pragma once
 #include "solver/dem/dem_system.hpp"
 #include "solver/io/case.hpp"
+#include "solver/laws/registry.hpp"
 
 namespace fbvv::sim {
 
-/// The contact-law pair for a case (particle–particle and rigid-wall laws).
-dem::ContactLaws make_contact_laws(const io::Case& c);
+/// The contact-law pair for a case (the registered law unit that selects it).
+using laws::make_contact_laws;
 
 /// Builds the system; throws InputError if the random insertion cannot place every
 /// particle without overlap.

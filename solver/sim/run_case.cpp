@@ -224,9 +224,8 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
           ? std::max<std::size_t>(1, std::llround(c.simulation.output_interval / dt))
           : n_steps;
   // Agglomerate analysis (Kuwagi 2000 §2.3.4): with necks or cohesion, or on request.
-  const bool agglomerates = c.sintering.enabled || c.cohesion.model != io::CohesionModel::none ||
-                            c.contact.model == io::ContactModel::jkr || c.output.agglomerates;
-  const dem::ContactLaws laws = make_contact_laws(c);  // the laws the system was built with
+  const bool agglomerates = laws::forms_agglomerates(c) || c.output.agglomerates;
+  const dem::ContactLaws& laws = sys.laws();  // the laws the system was built with
   AgglomerateSnapshotOptions aggl_options;
   aggl_options.method = c.output.agglomerate_rebound == io::ReboundMode::paper
                             ? analysis::ReboundMethod::paper

@@ -23,7 +23,7 @@ namespace {
 
 constexpr double kR = 100e-6, kRho = 7800, kKn = 800;
 
-io::Case cluster_case(double dt, double mu, io::ContactModel model) {
+io::Case cluster_case(double dt, double mu, const std::string& model) {
   io::ContactSettings cs;
   cs.model = model;
   cs.normal_stiffness = kKn;
@@ -57,7 +57,7 @@ struct Drift {
   std::vector<std::vector<double>> rows;
 };
 
-Drift run_cluster(double dt, double mu, io::ContactModel model, double t_end) {
+Drift run_cluster(double dt, double mu, const std::string& model, double t_end) {
   dem::DemSystem sys = sim::build_dem_system(cluster_case(dt, mu, model));
   const double e0 = sys.energy().total();
   const Vec3 p0 = sys.linear_momentum(), l0 = sys.angular_momentum();
@@ -97,7 +97,7 @@ results::CaseResult run(const Context&) {
   results::Series conv{"energy_order", {"dt [s]", "energy_error [1]"}, {}};
   for (int div : {20, 40, 80}) {
     const double dt = t_d / div;
-    const Drift d = run_cluster(dt, 0.0, io::ContactModel::linear_spring_dashpot, t_end);
+    const Drift d = run_cluster(dt, 0.0, "linear", t_end);
     hs.push_back(dt);
     errs.push_back(d.energy_max_rel);
     conv.rows.push_back({dt, d.energy_max_rel});
@@ -113,7 +113,7 @@ results::CaseResult run(const Context&) {
   r.metrics.push_back(info("energy_max_rel_error_dt_td40", errs[1], "1",
                            "max relative energy error at dt = t_d/40, frictionless"));
   const Drift stick =
-      run_cluster(t_d / 40, INFINITY, io::ContactModel::linear_spring_dashpot, t_end);
+      run_cluster(t_d / 40, INFINITY, "linear", t_end);
   r.metrics.push_back(at_most("angular_momentum_drift_sticking", stick.angular_max_rel, 1e-12, "1",
                               "max |L(t) - L(0)| / scale with sticking friction (round-off)"));
   r.metrics.push_back(at_most("linear_momentum_drift_sticking", stick.momentum_max_rel, 1e-12, "1",

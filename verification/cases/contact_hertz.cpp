@@ -67,7 +67,7 @@ CvodeImpact cvode_impact(const Ode& o, double v0, double t_guess) {
 
 io::ContactSettings hertz_contact(double e) {
   io::ContactSettings s;
-  s.model = io::ContactModel::hertz_mindlin;
+  s.model = "hertz_mindlin";
   s.restitution = e;
   s.friction = 0.0;
   return s;

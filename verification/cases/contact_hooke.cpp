@@ -85,7 +85,7 @@ CvodeCollision cvode_collision(double k, double m_star, double eta, double v0,
 
 io::ContactSettings linear_contact(double e, io::DampingMass mass) {
   io::ContactSettings s;
-  s.model = io::ContactModel::linear_spring_dashpot;
+  s.model = "linear";
   s.normal_stiffness = kStiffness;
   s.tangential_stiffness = 2.0 / 7.0 * kStiffness;
   s.restitution = e;

@@ -113,7 +113,7 @@ results::CaseResult run(const Context&) {
   // Hertz–Mindlin in gross sliding: same closed form (the impulse ratio is mu).
   {
     io::ContactSettings cs;
-    cs.model = io::ContactModel::hertz_mindlin;
+    cs.model = "hertz_mindlin";
     cs.restitution = 1.0;
     cs.friction = mu;
     const double vx = 3.0 * vy;

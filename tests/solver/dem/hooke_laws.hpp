@@ -1,14 +1,14 @@
 // Test support: the linear spring-dashpot law pair the DEM tests use (k_t = 2/7 k_n,
 // e_t = e), particle-particle and particle-wall alike.
 #pragma once
-#include "solver/dem/contact_laws.hpp"
+#include "solver/laws/registry.hpp"
 
 namespace fbvv::dem::testing {
 
 inline LawPair<contact::LinearSpringDashpot> hooke(double k, double e, double mu) {
   contact::LinearSpringDashpotParams p;
   p.normal_stiffness = k;
-  p.tangential_stiffness = 2.0 / 7.0 * k;
+  p.tangential_stiffness = laws::LinearSpringDashpotLaw::kDefaultTangentialStiffnessRatio * k;
   p.restitution = e;
   p.tangential_restitution = e;
   p.friction = mu;

@@ -51,7 +51,7 @@ TEST(CaseFileGood, FullCaseParsesEveryKey) {
   EXPECT_DOUBLE_EQ(c.material.youngs_modulus, 8.0e10);
   EXPECT_DOUBLE_EQ(c.material.poisson_ratio, 0.28);
 
-  EXPECT_EQ(c.contact.model, ContactModel::linear_spring_dashpot);
+  EXPECT_EQ(c.contact.model, std::string("linear"));
   EXPECT_DOUBLE_EQ(c.contact.normal_stiffness, 800.0);  // integer accepted as a number
   EXPECT_DOUBLE_EQ(c.contact.tangential_stiffness, 300.0);
   EXPECT_DOUBLE_EQ(c.contact.restitution, 0.9);
@@ -98,7 +98,7 @@ TEST(CaseFileGood, MinimalCaseTakesTheDocumentedDefaults) {
   EXPECT_TRUE(c.walls.empty());
   EXPECT_EQ(c.material.youngs_modulus, 0.0);
   EXPECT_EQ(c.material.poisson_ratio, 0.3);
-  EXPECT_EQ(c.contact.model, ContactModel::linear_spring_dashpot);
+  EXPECT_EQ(c.contact.model, std::string("linear"));
   EXPECT_DOUBLE_EQ(c.contact.tangential_stiffness, 2.0 / 7.0 * 800.0);
   EXPECT_LT(c.contact.tangential_restitution, 0.0);  // "same as restitution"
   EXPECT_TRUE(std::isinf(c.contact.friction));       // TOML inf
@@ -125,7 +125,7 @@ TEST(CaseFileGood, TwoDimensionalVectorsMayOmitZ) {
 
 TEST(CaseFileGood, HertzCaseParses) {
   const Case c = load_case_string(kHertzCase, "case.toml");
-  EXPECT_EQ(c.contact.model, ContactModel::hertz_mindlin);
+  EXPECT_EQ(c.contact.model, std::string("hertz_mindlin"));
   EXPECT_DOUBLE_EQ(c.contact.reference_impact_velocity, 0.5);
   EXPECT_DOUBLE_EQ(c.particles.list[0].radius, 15e-6);
 }

@@ -65,7 +65,7 @@ TEST(Examples, OthersAreWhatTheirNamesSay) {
   EXPECT_EQ(box.particles.random->distribution, SizeDistribution::gaussian);
 
   const Case hertz = load_case_file(examples_dir() / "hertz_mindlin_tio2_bed.toml");
-  EXPECT_EQ(hertz.contact.model, ContactModel::hertz_mindlin);
+  EXPECT_EQ(hertz.contact.model, std::string("hertz_mindlin"));
   EXPECT_EQ(hertz.particles.random->distribution, SizeDistribution::discrete);
   const auto t = shortest_contact(hertz);
   ASSERT_TRUE(t.has_value());

@@ -53,7 +53,7 @@ diameter = 58e-6
 
 TEST(JkrKeys, JkrCaseParsesWithDefaults) {
   const Case c = load_case_string(kJkrCase, "case.toml");
-  EXPECT_EQ(c.contact.model, ContactModel::jkr);
+  EXPECT_EQ(c.contact.model, std::string("jkr"));
   EXPECT_EQ(c.contact.jkr_energy, 0.05);
   EXPECT_EQ(c.contact.jkr_energy_input, JkrEnergyInput::surface_energy);
   EXPECT_FALSE(c.contact.walls_cohesive);               // walls non-cohesive by default
@@ -181,7 +181,7 @@ TEST(JkrKeys, CaseBuiltInCodeGetsTheSameChecks) {
 TEST(JkrKeys, StabilityRuleIsTheHertzCollision) {
   const Case jkr = load_case_string(kJkrCase, "case.toml");
   Case hertz = jkr;
-  hertz.contact.model = ContactModel::hertz_mindlin;
+  hertz.contact.model = "hertz_mindlin";
   const auto tj = shortest_contact(jkr);
   const auto th = shortest_contact(hertz);
   ASSERT_TRUE(tj && th);

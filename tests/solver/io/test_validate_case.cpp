@@ -110,7 +110,7 @@ TEST(ValidateCase, ZeroCountAndNoParticles) {
 
 TEST(ValidateCase, HertzNeedsYoungsModulusAndReducedDamping) {
   Case c = head_on_pair();
-  c.contact.model = ContactModel::hertz_mindlin;
+  c.contact.model = "hertz_mindlin";
   EXPECT_THAT(error_of(c), HasSubstr("material.youngs_modulus"));
   c.material.youngs_modulus = 8e10;
   c.material.poisson_ratio = 0.28;

@@ -124,7 +124,7 @@ TEST(BuildJkr, RunCaseRunsAJkrCaseAndThePairSticks) {
 TEST(BuildJkr, JkrExampleRuns) {
   const fs::path example = fs::path(FBVV_SOURCE_DIR) / "examples/jkr_tio2_agglomerates.toml";
   io::Case c = io::load_case_file(example);
-  EXPECT_EQ(c.contact.model, io::ContactModel::jkr);
+  EXPECT_EQ(c.contact.model, std::string("jkr"));
   c.simulation.end_time = 100 * c.simulation.time_step;  // shortened
   c.simulation.output_interval = 0;
   const fs::path out = fs::path(::testing::TempDir()) / "fbvv_jkr_example";

@@ -10,7 +10,7 @@
 #include "solver/contact/solid_bridge.hpp"
 #include "solver/core/vec.hpp"
 
-namespace fbvv::dem {
+namespace fbvv::laws {
 
 struct PairState {
   Vec3 tangential_spring = Vec3::Zero();  ///< accumulated tangential displacement [m]
@@ -28,4 +28,8 @@ struct PairState {
   }
 };
 
+}  // namespace fbvv::laws
+
+namespace fbvv::dem {
+using laws::PairState;
 }  // namespace fbvv::dem

@@ -1,0 +1,85 @@
+// Case face of the sintering unit (see sintering_law.hpp): the solid-bridge and van
+// der Waals parameters of a case (Kuwagi 2000 Table 1 defaults; Bo_g -> H, S2 Eq. 6).
+#include "solver/laws/sintering_law.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "solver/io/case.hpp"
+
+namespace fbvv::laws {
+namespace {
+
+contact::SolidBridgeParams make_bridge_params(const io::Case& c) {
+  const auto& s = c.sintering;
+  contact::SolidBridgeParams b;
+  // Sintering off (cohesion only): the bridge never forms.
+  b.sintering_start_time = s.enabled ? s.start_time : INFINITY;
+  b.temperature = s.temperature;
+  b.surface_tension = s.surface_tension;
+  b.lattice_constant = s.lattice_constant;
+  b.tensile_strength = s.tensile_strength;
+  b.shear_strength = s.shear_strength;
+  b.mechanism = s.mechanism == io::SinteringMechanism::surface_diffusion
+                    ? contact::NeckGrowthMechanism::surface_diffusion
+                    : contact::NeckGrowthMechanism::volume_diffusion;
+  if (s.diffusivity > 0) {
+    b.diffusivity_model = contact::DiffusivityModel::given;
+    b.diffusivity = s.diffusivity;
+  }
+  switch (s.roughness) {
+    case io::SinteringRoughness::smooth:
+      b.roughness = {1, s.curvature_radius};
+      break;
+    case io::SinteringRoughness::three_micro_contacts:
+      b.roughness = {3, s.grain_radius};
+      break;
+    case io::SinteringRoughness::nine_micro_contacts:
+      b.roughness = {9, s.grain_radius};
+      break;
+    case io::SinteringRoughness::custom:
+      b.roughness = {s.micro_contacts, s.curvature_radius};
+      break;
+  }
+  b.clock.coefficient = s.clock == io::NeckClockMode::paper ? contact::HertzTimeCoefficient::paper
+                                                            : contact::HertzTimeCoefficient::exact;
+  b.clock.catch_up = s.clock_catch_up;
+  // The neck clock's Hertz time needs E; a cohesion-only run never uses it.
+  if (c.material.youngs_modulus > 0) b.youngs_modulus = c.material.youngs_modulus;
+  b.poisson_ratio = c.material.poisson_ratio;
+  b.wall_youngs_modulus = s.wall_youngs_modulus;
+  b.wall_poisson_ratio = s.wall_poisson_ratio;
+  return b;
+}
+
+std::optional<contact::VanDerWaalsParams> make_vdw_params(const io::Case& c) {
+  const auto& h = c.cohesion;
+  if (h.model == io::CohesionModel::none) return std::nullopt;
+  contact::VanDerWaalsParams v;
+  v.min_separation = h.min_separation;
+  v.cutoff_separation = h.max_separation;
+  v.wall_cohesion = h.walls_cohesive;
+  v.hamaker_constant = h.hamaker_constant >= 0
+                           ? h.hamaker_constant
+                           : contact::hamaker_from_granular_bond_number(
+                                 h.bond_number, h.reference_diameter, c.material.density,
+                                 c.simulation.gravity.norm(), h.min_separation);
+  return v;
+}
+
+}  // namespace
+
+bool SinteringLaw::selected_by(const io::Case& c) {
+  return c.contact.model == kModel &&
+         (c.sintering.enabled || c.cohesion.model != io::CohesionModel::none);
+}
+
+LawPair<SinteringLaw::Model> SinteringLaw::build(const io::Case& c) {
+  const contact::SolidBridgeParams b = make_bridge_params(c);
+  const auto vdw = make_vdw_params(c);
+  return {
+      Model(b, LinearSpringDashpotLaw::particle_params(c), contact::BridgePartner::particle, vdw),
+      Model(b, LinearSpringDashpotLaw::wall_params(c), contact::BridgePartner::wall, vdw)};
+}
+
+}  // namespace fbvv::laws
