@@ -24,6 +24,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt and friends need not set errno (nothing reads it): the root becomes one instruction
+# the force loop can schedule freely. Results are unchanged.
+add_compile_options(-fno-math-errno)
 if(FBVV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -51,18 +54,22 @@ add_custom_target(fbvv_build_info ALL
 
 include(cmake/modules.cmake)
 
+# What every layer shares and nothing of the solver: the error types users see (exit
+# codes follow them) and SHA-256.
+fbvv_library(common DIR common DEPS OpenSSL::Crypto)
+
 # Results schema: read and written by the solver, the report and the gate. It depends
 # on nothing of the solver, so a report or a gate can run on anyone's results.
-fbvv_library(results DIR results DEPS nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto)
+fbvv_library(results DIR results DEPS fbvv_common nlohmann_json::nlohmann_json fmt::fmt)
 add_dependencies(fbvv_results fbvv_build_info)
 
 # Hardened TOML loading (size, nesting and number-range limits) for the files users
 # write: shared by the case reader and the gate, which link neither each other nor
 # the rest of the solver.
-fbvv_library(toml_input DIR toml_input DEPS toml11::toml11)
+fbvv_library(toml_input DIR toml_input DEPS fbvv_common toml11::toml11)
 
 # The solver, one library per module (layering is enforced by the link graph).
-fbvv_library(core     DIR solver/core     DEPS Eigen3::Eigen fmt::fmt)
+fbvv_library(core     DIR solver/core     DEPS fbvv_common Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
 # io also compiles the case face of the contact-law units (solver/laws/*.cpp); their
 # force-loop face is header-only, inlined by dem.
 fbvv_library(io       DIR solver/io solver/laws DEPS fbvv_core fbvv_contact fbvv_results fbvv_toml_input toml11::toml11)
@@ -72,6 +79,10 @@ fbvv_library(analysis DIR solver/analysis DEPS fbvv_core GSL::gsl)
 fbvv_library(fluid    DIR solver/fluid    DEPS fbvv_core)
 fbvv_library(coupling DIR solver/coupling DEPS fbvv_core fbvv_fluid fbvv_dem)
 fbvv_library(sim      DIR solver/sim      DEPS fbvv_io fbvv_dem fbvv_analysis fbvv_coupling fbvv_results)
+# The contact-law units (solver/laws/): their case face is compiled with io, their
+# force-loop face inlined by dem; this target is both, for their tests.
+add_library(fbvv_laws INTERFACE)
+target_link_libraries(fbvv_laws INTERFACE fbvv_io fbvv_dem)
 
 # Throughput benchmark cases (fbvv bench).
 fbvv_library(bench    DIR bench           DEPS fbvv_sim)

@@ -18,7 +18,7 @@
 #include "results/results.hpp"
 #include "solver/contact/damping.hpp"
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/laws/registry.hpp"
 
 namespace fbvv::app {

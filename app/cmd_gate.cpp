@@ -11,7 +11,7 @@
 #include "reports/baseline.hpp"
 #include "reports/escape.hpp"
 #include "reports/gate.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::app {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "app/commands.hpp"
 #include "results/results.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "validation/campaign.hpp"
 
 namespace fbvv::app {

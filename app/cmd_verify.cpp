@@ -8,7 +8,7 @@
 #include "app/commands.hpp"
 #include "fbvv/build_info.hpp"
 #include "results/results.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "verification/registry.hpp"
 
 namespace fbvv::app {

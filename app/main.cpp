@@ -10,7 +10,7 @@
 #include "app/commands.hpp"
 #include "app/interrupt_cleanup.hpp"
 #include "fbvv/build_info.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/did_you_mean.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/core/random.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/build_system.hpp"
@@ -170,6 +170,7 @@ dem::DemSystem relax_from_settled_linear(const BenchCase& c, const dem::DemSyste
                                          int threads) {
   io::Case cfg = with_state_of(c.make_config(), settled, {Vec3::Zero()});
   cfg.simulation.threads = threads;
+  cfg.simulation.adapt_threads = false;  // a benchmark measures the thread count it is given
   dem::DemSystem sys = sim::build_dem_system(cfg);
   advance_bench(sys, c, c.settle_steps, "while relaxing");
   return sys;
@@ -183,6 +184,7 @@ dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
   if (c.tiles <= 1) {
     io::Case cfg = c.make_config();
     cfg.simulation.threads = threads;
+  cfg.simulation.adapt_threads = false;  // a benchmark measures the thread count it is given
     dem::DemSystem sys = sim::build_dem_system(cfg);
     advance_bench(sys, c, c.settle_steps, "while settling");
     return sys;
@@ -190,6 +192,7 @@ dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
   // Settle one 7000-shot cell, then tile its settled state.
   io::Case cell = bed_3d(1);
   cell.simulation.threads = threads;
+  cell.simulation.adapt_threads = false;
   dem::DemSystem one = sim::build_dem_system(cell);
   advance_bench(one, c, c.settle_steps, "while settling");
   const double l = kSide * kPitch3d;
@@ -198,6 +201,7 @@ dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
     for (int tx = 0; tx < c.tiles; ++tx) offsets.emplace_back(tx * l, ty * l, 0);
   io::Case cfg = with_state_of(c.make_config(), one, offsets);
   cfg.simulation.threads = threads;
+  cfg.simulation.adapt_threads = false;  // a benchmark measures the thread count it is given
   return sim::build_dem_system(cfg);
 }
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

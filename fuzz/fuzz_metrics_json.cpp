@@ -6,7 +6,7 @@
 
 #include "fuzz/scratch_dir.hpp"
 #include "results/results.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::filesystem::path case_dir = [] {

@@ -9,7 +9,7 @@
 #include <toml.hpp>
 
 #include "results/bounded_file_read.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "toml_input/hardened_toml.hpp"
 
 namespace fbvv::report {

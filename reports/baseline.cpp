@@ -8,7 +8,7 @@
 #include "results/bounded_file_read.hpp"
 #include "results/provenance_json.hpp"
 #include "results/strict_json.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace fs = std::filesystem;

@@ -11,7 +11,7 @@
 #include "reports/plot_data.hpp"
 #include "reports/process.hpp"
 #include "reports/text_file.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace fs = std::filesystem;

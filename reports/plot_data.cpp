@@ -9,7 +9,7 @@
 #include <string>
 
 #include "reports/text_file.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::report {
 

@@ -14,7 +14,7 @@
 #include "reports/report_model.hpp"
 #include "reports/text_file.hpp"
 #include "results/atomic_dir.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 
 #include <fstream>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::report {
 

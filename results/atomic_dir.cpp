@@ -22,7 +22,7 @@
 #include <system_error>
 
 #include "results/result_target.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace fs = std::filesystem;

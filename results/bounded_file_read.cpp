@@ -9,7 +9,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace fs = std::filesystem;

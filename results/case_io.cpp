@@ -13,7 +13,7 @@
 #include "results/series_csv.hpp"
 #include "results/strict_json.hpp"
 #include "results/validate.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace fs = std::filesystem;

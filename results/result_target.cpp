@@ -10,7 +10,7 @@
 
 #include "results/atomic_dir.hpp"
 #include "results/results.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "results/atomic_dir.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "common/sha256.hpp"
 
 namespace fbvv::results {
 
@@ -99,8 +100,8 @@ struct CaseResult {
 /// Provenance of this build and machine, with the current UTC date.
 Provenance current_provenance(const std::string& case_sha256, int threads);
 
-/// SHA-256 of a byte string, lower-case hex (for case-file hashes).
-std::string sha256_hex(const std::string& bytes);
+/// SHA-256 of a byte string, lower-case hex (common/sha256.hpp).
+using fbvv::sha256_hex;
 
 /// Writes <dir>/metrics.json and <dir>/series/*.csv atomically: everything goes to
 /// a temporary sibling folder that is renamed over <dir> only when complete, so a

@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "results/json_number.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 

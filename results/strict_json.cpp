@@ -8,7 +8,7 @@
 #include <set>
 #include <vector>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

@@ -13,7 +13,7 @@
 #include <cstring>
 #include <vector>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::toml_input {
 

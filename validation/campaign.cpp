@@ -12,7 +12,7 @@
 
 #include "results/atomic_dir.hpp"
 #include "results/result_target.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/progress.hpp"
 #include "solver/sim/run_case.hpp"

@@ -10,7 +10,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::validation {
 

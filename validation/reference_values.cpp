@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/toml_reader.hpp"
 
 namespace fbvv::validation {

@@ -6,7 +6,7 @@
 #include <numeric>
 #include <string>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::analysis {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::analysis {
 namespace {

@@ -10,7 +10,7 @@
 #include <map>
 #include <numeric>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::analysis {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <fmt/core.h>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::analysis {
 namespace {

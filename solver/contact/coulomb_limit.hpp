@@ -10,6 +10,8 @@ namespace fbvv::contact {
 /// Caps `ft` [N] at `cap` = mu |F_n| [N]; truncates `spring` [m] (stiffness [N/m], 0 =
 /// no spring). Returns true if the contact slides.
 inline bool apply_coulomb_limit(Vec3& ft, Vec3& spring, double stiffness, double cap) {
+  // |F_t|^2 against cap^2 first: a sticking contact (the common case) takes no root.
+  if (!(ft.squaredNorm() > cap * cap)) return false;
   const double ft_norm = ft.norm();
   if (!(ft_norm > cap)) return false;
   ft *= cap / ft_norm;

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::contact {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/coupling/gidaspow_particle_force.hpp"
 #include "solver/coupling/kuwagi_particle_force.hpp"
 #include "solver/coupling/pressure_gradient_force.hpp"

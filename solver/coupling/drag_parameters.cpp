@@ -2,7 +2,7 @@
 #include <cmath>
 #include <string>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/coupling/gidaspow_drag.hpp"
 #include "solver/coupling/kuwagi_drag.hpp"
 

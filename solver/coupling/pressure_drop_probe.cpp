@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::coupling {
 

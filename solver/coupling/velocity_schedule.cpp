@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::coupling {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::coupling {
 namespace {

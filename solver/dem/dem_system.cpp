@@ -15,7 +15,10 @@ namespace fbvv::dem {
 
 DemSystem::DemSystem(ParticleStore particles, std::vector<Wall> walls, ContactLaws laws,
                      DemSettings settings)
-    : particles_(std::move(particles)), laws_(std::move(laws)), settings_(settings) {
+    : particles_(std::move(particles)),
+      laws_(std::move(laws)),
+      settings_(settings),
+      thread_budget_(settings.threads, settings.adaptive_threads) {
   walls_.walls = std::move(walls);
   walls_.resize_history(particles_.size());
   if (settings_.skin <= 0) {
@@ -41,7 +44,6 @@ DemSystem::DemSystem(ParticleStore particles, std::vector<Wall> walls, ContactLa
       },
       laws_);
   assign_particle_types();
-  if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
   freeze_out_of_plane();
   compute_forces(0.0);  // forces, contacts and diagnostics are valid from t = 0
 }
@@ -180,13 +182,9 @@ laws::PairMasses DemSystem::pair_masses(std::size_t i, std::size_t j) const {
                            p.inverse_mass[j]);
 }
 
-contact::ContactGeometry DemSystem::pair_geometry(std::size_t i, std::size_t j, const Vec3& d,
-                                                  double dist) const {
-  return pair_geometry(i, j, d, dist, pair_masses(i, j));
-}
-
-contact::ContactGeometry DemSystem::pair_geometry(std::size_t i, std::size_t j, const Vec3& d,
-                                                  double dist, const laws::PairMasses& pm) const {
+// Inlined into the force loop (its result is consumed field by field there).
+[[gnu::always_inline]] inline contact::ContactGeometry DemSystem::pair_geometry(
+    std::size_t i, std::size_t j, const Vec3& d, double dist, const laws::PairMasses& pm) const {
   const auto& p = particles_;
   contact::ContactGeometry g;
   g.normal = d / dist;
@@ -200,6 +198,11 @@ contact::ContactGeometry DemSystem::pair_geometry(std::size_t i, std::size_t j, 
   const Vec3 spin_half = p.radius[i] * p.angular_velocity[i] + p.radius[j] * p.angular_velocity[j];
   g.relative_velocity_half = p.velocity[i] - p.velocity[j] + spin_half.cross(g.normal);
   return g;
+}
+
+contact::ContactGeometry DemSystem::pair_geometry(std::size_t i, std::size_t j, const Vec3& d,
+                                                  double dist) const {
+  return pair_geometry(i, j, d, dist, pair_masses(i, j));
 }
 
 contact::ContactGeometry DemSystem::wall_geometry(std::size_t i, const Wall& w,
@@ -273,7 +276,9 @@ void DemSystem::compute_forces(const LawPair<Model>& laws, double dt) {
     const double rsum = p.radius[i] + p.radius[j];
     const double dist2 = d.squaredNorm();
     if (Unit::out_of_reach(law, dist2, rsum, state)) {
-      if (state.active() || acting) {  // the interaction just ended
+      // The interaction just ended (the dense flag first: most listed pairs never
+      // touch, and their history is not loaded).
+      if (acting || state.active()) {
         if (state.active()) state.reset();
         out = PairForce{};
         acting = 0;
@@ -471,6 +476,7 @@ void DemSystem::kick(double h) {
 }
 
 void DemSystem::step() {
+  thread_budget_.update();  // fewer threads while the machine is busy (no effect on results)
   const double dt = settings_.time_step;
   const double h = 0.5 * dt;
   const bool two_d = settings_.dimension == 2;

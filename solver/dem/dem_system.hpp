@@ -15,8 +15,9 @@
 #include <cmath>
 #include <vector>
 
+#include "common/error.hpp"
 #include "solver/contact/contact_geometry.hpp"
-#include "solver/core/error.hpp"
+#include "solver/core/thread_budget.hpp"
 #include "solver/dem/domain_exit.hpp"
 #include "solver/dem/neighbor_list.hpp"
 #include "solver/dem/pair_table.hpp"
@@ -40,7 +41,10 @@ struct DemSettings {
   /// Faces of the box where escaping particles are removed; an escape through any
   /// other non-periodic face stops the run (ParticleLeftDomain).
   OutletFaces outlets;
-  int threads = 0;  ///< 0: OpenMP default
+  int threads = 0;  ///< the most OpenMP threads; 0: the OpenMP default
+  /// Use fewer threads while other programs keep the cores busy (ThreadBudget);
+  /// false keeps `threads` fixed (benchmarks). Results do not depend on it.
+  bool adaptive_threads = true;
   /// Loops over fewer particles (or pairs) than this run on one thread: a parallel
   /// region costs more than the work. Results do not depend on it.
   std::ptrdiff_t parallel_threshold = 2000;
@@ -105,6 +109,9 @@ class DemSystem {
   Vec3 angular_momentum() const;
   /// Number of touching particle pairs and particle–wall contacts.
   std::size_t contact_count() const;
+  /// OpenMP threads the steps use now (at most settings().threads; fewer on a busy
+  /// machine unless adaptive_threads is off).
+  int threads() const { return thread_budget_.threads(); }
   /// Particles removed at outlets so far, in the order found.
   const std::vector<DomainExitEvent>& outlet_exits() const { return outlet_exits_; }
 
@@ -157,6 +164,7 @@ class DemSystem {
   std::vector<Vec3> displacement_;  ///< drift since the last neighbour build [m]
   double max_displacement2_ = INFINITY;  ///< max |displacement|^2; inf forces a build
   std::vector<DomainExitEvent> outlet_exits_;
+  ThreadBudget thread_budget_;
   /// Up to this many particle types the law constants come from a table (64^2 pairs
   /// stay in cache); a continuous size distribution computes them per contact.
   static constexpr std::size_t kMaxParticleTypes = 64;

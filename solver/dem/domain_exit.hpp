@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/core/vec.hpp"
 #include "solver/dem/periodic_box.hpp"
 

@@ -8,7 +8,7 @@
 
 #include <omp.h>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::dem {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::fluid {
 namespace {

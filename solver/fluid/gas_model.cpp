@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::fluid {
 

@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::fluid {
 namespace {

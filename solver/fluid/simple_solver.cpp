@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/fluid/component_layout.hpp"
 #include "solver/fluid/face_fields.hpp"
 #include "solver/fluid/momentum_assembly.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::fluid {
 

@@ -24,7 +24,9 @@ struct SimulationSettings {
   /// Stability rule: dt <= t_contact / min_steps_per_contact, t_contact the duration of
   /// the shortest binary collision the case can have (see docs/case-format.md).
   double min_steps_per_contact = 10.0;
-  int threads = 0;  ///< OpenMP threads; 0 = OMP default
+  int threads = 0;  ///< the most OpenMP threads; 0 = OMP default
+  /// Use fewer threads while other programs keep the cores busy (results unchanged).
+  bool adapt_threads = true;
 };
 
 struct Domain {

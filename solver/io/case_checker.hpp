@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case.hpp"
 #include "solver/io/toml_reader.hpp"
 

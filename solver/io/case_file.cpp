@@ -12,8 +12,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/error.hpp"
 #include "results/results.hpp"
-#include "solver/core/error.hpp"
 #include "solver/io/case_validation.hpp"
 #include "solver/io/gas_section.hpp"
 #include "solver/io/toml_reader.hpp"
@@ -92,6 +92,8 @@ SimulationSettings read_simulation(TableReader t) {
     if (*n > 4096) t.fail("threads", fmt::format("found {}; allowed: 0 .. 4096", *n));
     s.threads = static_cast<int>(*n);
   }
+  s.adapt_threads = t.boolean("adapt_threads").value_or(s.adapt_threads);
+
   t.finish();
   return s;
 }
@@ -431,7 +433,7 @@ Case load(const std::string& text, const std::string& origin) {
   if (auto out = root.table("output")) c.output = read_output(*out);
   if (auto gas = root.table("gas")) c.gas = read_gas(*gas, c);
   root.finish();
-  c.source_sha256 = results::sha256_hex(text);
+  c.source_sha256 = sha256_hex(text);
   validate_case_fields(c, &sources);
   return c;
 }

@@ -9,9 +9,9 @@
 #include <limits>
 #include <set>
 
+#include "common/error.hpp"
 #include "results/bounded_file_read.hpp"
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
 #include "solver/io/case_checker.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/io/contact_time_scale.hpp"
@@ -173,7 +173,9 @@ void check_contact(const Case& c, const Checker& ck) {
   ck.require(
       std::find(models.begin(), models.end(), k.model) != models.end(), "contact.model",
       fmt::format("\"{}\" is not a contact law; allowed: {}", k.model, fmt::join(models, ", ")));
-  laws::check_contact_law(c, ck);  // the law's own keys and what it needs
+  // The law's own keys and what it needs ([sintering] and [cohesion] say when no law
+  // runs their combination).
+  if (laws::selects_some_law(c)) laws::check_contact_law(c, ck);
   ck.require(std::isfinite(k.restitution) && k.restitution > 0 && k.restitution <= 1,
              "contact.restitution",
              fmt::format("found {}; allowed: 0 < e <= 1", num(k.restitution)));
@@ -217,8 +219,11 @@ void check_sintering(const Case& c, const Checker& ck) {
 void check_cohesion(const Case& c, const Checker& ck) {
   const auto& h = c.cohesion;
   if (h.model == CohesionModel::none) return;
-  ck.require(c.contact.model == laws::SinteringLaw::kModel, "cohesion.model",
-             "van der Waals cohesion is available with contact.model = \"linear\" only");
+  if (!laws::selects_some_law(c))
+    ck.fail("cohesion.model",
+            fmt::format("van der Waals cohesion is not available with contact.model = \"{}\"; "
+                        "allowed: contact.model = \"{}\"",
+                        c.contact.model, fmt::join(laws::models_running(c), "\", \"")));
   if (h.bond_number >= 0 || h.hamaker_constant < 0) {
     ck.require(std::isfinite(h.bond_number) && h.bond_number >= 0, "cohesion.bond_number",
                fmt::format("found {}; allowed: Bo_g >= 0", num(h.bond_number)));

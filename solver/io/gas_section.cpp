@@ -8,7 +8,7 @@
 #include <limits>
 #include <set>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::io {
 namespace {

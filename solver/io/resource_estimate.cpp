@@ -12,7 +12,7 @@
 #include <system_error>
 
 #include "results/bounded_file_read.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::io {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/did_you_mean.hpp"
 #include "toml_input/hardened_toml.hpp"
 

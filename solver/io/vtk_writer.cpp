@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::io {
 

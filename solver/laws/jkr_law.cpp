@@ -6,8 +6,8 @@
 
 #include <ostream>
 
+#include "common/error.hpp"
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
 #include "solver/io/case.hpp"
 #include "solver/io/case_checker.hpp"
 #include "solver/io/contact_time_scale.hpp"

@@ -7,7 +7,7 @@
 #include <optional>
 #include <ostream>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case.hpp"
 #include "solver/io/toml_reader.hpp"
 
@@ -36,6 +36,23 @@ void with_selected_unit(const io::Case& c, F&& f) {
 }
 
 }  // namespace
+
+bool selects_some_law(const io::Case& c) {
+  bool found = false;
+  for_each_unit(
+      [&]<class U>() { found = found || (U::kModel == c.contact.model && U::selected_by(c)); });
+  return found;
+}
+
+std::vector<std::string> models_running(const io::Case& c) {
+  std::vector<std::string> out;
+  io::Case other = c;
+  for (const std::string& m : contact_model_names()) {
+    other.contact.model = m;
+    if (selects_some_law(other)) out.push_back(m);
+  }
+  return out;
+}
 
 ContactLaws make_contact_laws(const io::Case& c) {
   std::optional<ContactLaws> out;

@@ -63,6 +63,11 @@ using UnitOf = typename UnitOfModel<Model>::type;
 using SinteringLaws = LawPair<contact::SinteringLinear>;
 using JkrLaws = LawPair<contact::JkrDem>;
 
+/// Some registered unit runs the case.
+bool selects_some_law(const io::Case& c);
+/// The contact.model values with a registered unit that runs the case as it is
+/// otherwise (its [sintering], [cohesion], ...): for messages.
+std::vector<std::string> models_running(const io::Case& c);
 /// The laws of a case (the one registered unit that selects it).
 ContactLaws make_contact_laws(const io::Case& c);
 /// Allowed values of contact.model, in registration order.

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "solver/io/case.hpp"
+#include "solver/laws/cohesion_inputs.hpp"
 
 namespace fbvv::laws {
 namespace {
@@ -52,21 +53,6 @@ contact::SolidBridgeParams make_bridge_params(const io::Case& c) {
   return b;
 }
 
-std::optional<contact::VanDerWaalsParams> make_vdw_params(const io::Case& c) {
-  const auto& h = c.cohesion;
-  if (h.model == io::CohesionModel::none) return std::nullopt;
-  contact::VanDerWaalsParams v;
-  v.min_separation = h.min_separation;
-  v.cutoff_separation = h.max_separation;
-  v.wall_cohesion = h.walls_cohesive;
-  v.hamaker_constant = h.hamaker_constant >= 0
-                           ? h.hamaker_constant
-                           : contact::hamaker_from_granular_bond_number(
-                                 h.bond_number, h.reference_diameter, c.material.density,
-                                 c.simulation.gravity.norm(), h.min_separation);
-  return v;
-}
-
 }  // namespace
 
 bool SinteringLaw::selected_by(const io::Case& c) {
@@ -76,7 +62,7 @@ bool SinteringLaw::selected_by(const io::Case& c) {
 
 LawPair<SinteringLaw::Model> SinteringLaw::build(const io::Case& c) {
   const contact::SolidBridgeParams b = make_bridge_params(c);
-  const auto vdw = make_vdw_params(c);
+  const auto vdw = van_der_waals_params(c);
   return {
       Model(b, LinearSpringDashpotLaw::particle_params(c), contact::BridgePartner::particle, vdw),
       Model(b, LinearSpringDashpotLaw::wall_params(c), contact::BridgePartner::wall, vdw)};

@@ -57,10 +57,16 @@ double vdw_load(const SinteringLinear& law, const ContactGeometry& g, bool wall)
   return -f.normal_force;
 }
 
+/// A law whose contacts can hold a solid bridge (the rebound criterion applies).
+template <class Law>
+concept BondingLaw = requires(const Law& law) {
+  law.bridge();
+};
+
 template <class Law>
 void sample_contacts(const dem::DemSystem& sys, const dem::LawPair<Law>& laws,
                      analysis::ReboundMethod method, AgglomerateSnapshot& out) {
-  constexpr bool kSintering = std::is_same_v<Law, SinteringLinear>;
+  constexpr bool kSintering = BondingLaw<Law>;
   const auto& p = sys.particles();
   const auto& nl = sys.neighbors();
   const auto& box = sys.settings().box;
@@ -83,10 +89,11 @@ void sample_contacts(const dem::DemSystem& sys, const dem::LawPair<Law>& laws,
         ContactGeometry g;
         g.normal = d / dist;
         g.overlap = c.overlap;
-        const double inv_sum = p.inverse_mass[i] + p.inverse_mass[j];
-        g.reduced_mass = inv_sum > 0 ? 1.0 / inv_sum : 0.5 * (p.mass[i] + p.mass[j]);
-        g.particle_mass = 0.5 * (p.mass[i] + p.mass[j]);
-        g.reduced_radius = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+        const laws::PairMasses pm = laws::pair_masses(p.radius[i], p.mass[i], p.inverse_mass[i],
+                                                      p.radius[j], p.mass[j], p.inverse_mass[j]);
+        g.reduced_mass = pm.reduced_mass;
+        g.particle_mass = pm.particle_mass;
+        g.reduced_radius = pm.reduced_radius;
         g.relative_velocity = p.velocity[i] - p.velocity[j];
         g.relative_velocity_half = g.relative_velocity;
         c.approach_velocity = g.relative_velocity.dot(g.normal);
@@ -129,9 +136,10 @@ void sample_contacts(const dem::DemSystem& sys, const dem::LawPair<Law>& laws,
           ContactGeometry g;
           g.normal = -wall.normal;
           g.overlap = c.overlap;
-          g.reduced_mass = p.mass[i];
-          g.particle_mass = p.mass[i];
-          g.reduced_radius = p.radius[i];
+          const laws::PairMasses pm = laws::wall_masses(p.radius[i], p.mass[i]);
+          g.reduced_mass = pm.reduced_mass;
+          g.particle_mass = pm.particle_mass;
+          g.reduced_radius = pm.reduced_radius;
           g.relative_velocity = p.velocity[i] - wall.velocity;
           g.relative_velocity_half = g.relative_velocity;
           c.approach_velocity = g.relative_velocity.dot(g.normal);

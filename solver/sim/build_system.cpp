@@ -20,6 +20,7 @@ dem::DemSystem build_dem_system(const io::Case& c) {
   s.torque_arm_to_contact_point = c.contact.torque_arm == io::TorqueArm::contact_point;
   s.damping_uses_particle_mass = c.contact.damping_mass == io::DampingMass::particle;
   s.threads = c.simulation.threads;
+  s.adaptive_threads = c.simulation.adapt_threads;
 
   dem::ParticleStore store;
   for (const auto& ps : c.particles.list)

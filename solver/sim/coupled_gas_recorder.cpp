@@ -5,7 +5,7 @@
 
 #include "results/metric_builders.hpp"
 #include "solver/analysis/ums_extraction.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::sim {
 

@@ -5,7 +5,7 @@
 
 #include <numbers>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/coupling/voidage_2d_to_3d.hpp"
 #include "solver/fluid/cut_wall_shear.hpp"
 #include "solver/fluid/geometry_mask.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/core/random.hpp"
 
 namespace fbvv::sim {

@@ -4,7 +4,7 @@
 
 #include "report_fixtures.hpp"
 #include "reports/acceptance.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "report_fixtures.hpp"
 #include "reports/baseline.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "report_fixtures.hpp"
 #include "reports/report.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "results/bounded_file_read.hpp"
 #include "sample_result.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

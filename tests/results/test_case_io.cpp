@@ -8,7 +8,7 @@
 
 #include "results/results.hpp"
 #include "sample_result.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

@@ -7,7 +7,7 @@
 #include "results/result_target.hpp"
 #include "results/results.hpp"
 #include "sample_result.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "results/series_csv.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

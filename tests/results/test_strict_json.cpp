@@ -6,7 +6,7 @@
 #include <string>
 
 #include "results/strict_json.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

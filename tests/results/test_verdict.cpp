@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "results/results.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "results/metric_builders.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 #include "tests/solver/io/case_text.hpp"
 #include "validation/campaign.hpp"

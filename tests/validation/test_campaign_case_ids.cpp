@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "tests/solver/io/case_text.hpp"
 #include "validation/campaign.hpp"
 

@@ -14,7 +14,7 @@
 
 #include "results/metric_builders.hpp"
 #include "solver/analysis/trend_tests.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "validation/campaign.hpp"
 #include "validation/reference_values.hpp"
 

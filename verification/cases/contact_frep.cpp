@@ -26,7 +26,7 @@
 #include "solver/analysis/rebound_criterion.hpp"
 #include "solver/contact/damping.hpp"
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/reference/cvode_integrator.hpp"
 #include "verification/registry.hpp"

@@ -21,7 +21,7 @@
 
 #include "solver/contact/linear_spring_dashpot.hpp"
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "verification/common/binary_impact.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/reference/cvode_integrator.hpp"

@@ -22,7 +22,7 @@
 #include "solver/contact/damping.hpp"
 #include "solver/contact/hertz_mindlin.hpp"
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/run_case.hpp"
 #include "verification/metric_helpers.hpp"

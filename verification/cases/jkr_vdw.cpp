@@ -24,7 +24,7 @@
 #include "solver/contact/jkr.hpp"
 #include "solver/contact/van_der_waals.hpp"
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/reference/gsl_brent.hpp"
 #include "verification/registry.hpp"

@@ -25,7 +25,7 @@
 #include "solver/contact/hertz_mindlin.hpp"
 #include "solver/contact/solid_bridge.hpp"
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/reference/cvode_integrator.hpp"
 #include "verification/registry.hpp"

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/dem/impact_interpolation.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/build_system.hpp"

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::verification {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "solver/analysis/agglomerates.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::analysis {
 namespace {

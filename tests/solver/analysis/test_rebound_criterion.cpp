@@ -5,7 +5,7 @@
 #include <string>
 
 #include "solver/analysis/rebound_criterion.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::analysis {
 namespace {

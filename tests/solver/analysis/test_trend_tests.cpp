@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "solver/analysis/trend_tests.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 
 namespace fbvv::analysis {
 namespace {

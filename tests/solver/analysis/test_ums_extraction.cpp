@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "solver/analysis/ums_extraction.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/core/random.hpp"
 
 using namespace fbvv::analysis;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/coupling/bed_correlations.hpp"
 
 using namespace fbvv::coupling;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/coupling/gidaspow_drag.hpp"
 #include "solver/coupling/wen_yu.hpp"
 

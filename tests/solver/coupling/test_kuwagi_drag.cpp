@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/coupling/kuwagi_drag.hpp"
 
 using namespace fbvv::coupling;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/coupling/pressure_drop_probe.hpp"
 #include "solver/coupling/velocity_schedule.hpp"
 

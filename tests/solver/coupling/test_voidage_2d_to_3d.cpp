@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/coupling/voidage_2d_to_3d.hpp"
 
 using namespace fbvv::coupling;

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/core/random.hpp"
 #include "solver/coupling/voidage_mapping.hpp"
 

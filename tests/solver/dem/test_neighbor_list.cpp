@@ -7,7 +7,7 @@
 #include <cmath>
 #include <set>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/core/random.hpp"
 #include "solver/dem/neighbor_list.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/fluid/boundary_conditions.hpp"
 
 using namespace fbvv::fluid;

@@ -2,7 +2,7 @@
 // values for a vertical and a 45-degree wall.
 #include <gtest/gtest.h>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/fluid/cut_wall_shear.hpp"
 
 using namespace fbvv::fluid;

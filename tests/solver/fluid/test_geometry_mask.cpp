@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "solver/core/constants.hpp"
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/fluid/geometry_mask.hpp"
 
 using namespace fbvv::fluid;

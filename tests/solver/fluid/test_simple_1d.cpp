@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/fluid/simple_solver.hpp"
 
 using namespace fbvv::fluid;

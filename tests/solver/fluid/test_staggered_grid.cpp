@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/fluid/staggered_grid.hpp"
 
 using namespace fbvv::fluid;

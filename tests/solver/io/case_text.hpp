@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 
 namespace fbvv::io::testing {

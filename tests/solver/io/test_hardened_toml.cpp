@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "toml_input/hardened_toml.hpp"
 
 namespace fbvv::toml_input {

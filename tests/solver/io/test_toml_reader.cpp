@@ -2,7 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/did_you_mean.hpp"
 #include "solver/io/toml_reader.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 
 namespace fbvv::io {

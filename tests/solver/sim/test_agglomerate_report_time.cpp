@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/run_case.hpp"
 

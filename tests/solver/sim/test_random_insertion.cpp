@@ -1,7 +1,7 @@
 // Unit tests: seeded random insertion (solver/sim/random_insertion.hpp).
 #include <gtest/gtest.h>
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/core/random.hpp"
 #include "solver/sim/random_insertion.hpp"
 

@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "results/results.hpp"
+#include "common/sha256.hpp"
 
-namespace fbvv::results {
+namespace fbvv {
 namespace {
 
 TEST(Sha256, NistVectors) {
@@ -24,4 +24,4 @@ TEST(Sha256, BinaryBytesIncludingNul) {
 }
 
 }  // namespace
-}  // namespace fbvv::results
+}  // namespace fbvv

@@ -3,9 +3,9 @@
 
 #include <stdexcept>
 
-#include "results/results.hpp"
+#include "common/sha256.hpp"
 
-namespace fbvv::results {
+namespace fbvv {
 
 std::string sha256_hex(const std::string& bytes) {
   unsigned char digest[EVP_MAX_MD_SIZE];
@@ -23,4 +23,4 @@ std::string sha256_hex(const std::string& bytes) {
   return out;
 }
 
-}  // namespace fbvv::results
+}  // namespace fbvv
