@@ -124,7 +124,8 @@ struct SinteringSettings {
 
 enum class CohesionModel { none, van_der_waals };
 
-/// Van der Waals cohesion (S2 Table 3 Eq. 5-6, Table 5). Needs contact.model = "linear".
+/// Van der Waals cohesion (S2 Table 3 Eq. 5-6, Table 5), with contact.model = "linear"
+/// (the sintering unit) or "hertz_mindlin" (the Hertz-Mindlin + vdW unit).
 struct CohesionSettings {
   CohesionModel model = CohesionModel::none;
   double hamaker_constant = -1;    ///< H [J] >= 0; < 0: derived from bond_number

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "solver/laws/hertz_mindlin_law.hpp"
+#include "solver/laws/hertz_mindlin_vdw_law.hpp"
 #include "solver/laws/jkr_law.hpp"
 #include "solver/laws/law_unit.hpp"
 #include "solver/laws/linear_spring_dashpot_law.hpp"
@@ -42,6 +43,7 @@ struct UnitList {
 // ---- The contact laws, one line each (the case-file dispatch takes the first unit
 // ---- whose contact.model value and selected_by() match). ----
 using RegisteredLaws = UnitList<LinearSpringDashpotLaw,  // contact.model = "linear"
+                                HertzMindlinVdwLaw,      // "hertz_mindlin" + [cohesion]
                                 HertzMindlinLaw,         // "hertz_mindlin"
                                 SinteringLaw,            // "linear" + [sintering]/[cohesion]
                                 JkrLaw>;                 // "jkr"
