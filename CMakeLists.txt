@@ -73,6 +73,9 @@ fbvv_library(sim      DIR solver/sim      DEPS fbvv_io fbvv_dem fbvv_analysis fb
 
 # Throughput benchmark cases (fbvv bench).
 fbvv_library(bench    DIR bench           DEPS fbvv_sim)
+# The coupled bench case reads the kuwagi2000 base case from validation/.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/bench/coupled_kuwagi.cpp
+                            PROPERTIES COMPILE_DEFINITIONS FBVV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Report and gate: results files in, figures/pages/verdicts out. No solver link.
 fbvv_library(report   DIR reports         DEPS fbvv_results fbvv_toml_input fmt::fmt toml11::toml11)

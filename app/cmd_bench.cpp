@@ -13,6 +13,7 @@
 
 #include "app/commands.hpp"
 #include "bench/bench_cases.hpp"
+#include "bench/coupled_kuwagi.hpp"
 #include "results/metric_builders.hpp"
 #include "results/result_target.hpp"
 #include "results/results.hpp"
@@ -127,6 +128,7 @@ int run_bench(const BenchOptions& o) {
   if (!o.export_liggghts.empty()) {
     results::check_creatable_folder(o.export_liggghts, "bench --export-liggghts");
     for (const auto* c : chosen) {
+      if (c->coupled) continue;  // no LIGGGHTS deck for the coupled bed
       export_liggghts(*c, o.export_liggghts);
       fmt::print("wrote {}/{}.data and .vars\n", o.export_liggghts, c->name);
     }
@@ -155,6 +157,14 @@ int run_bench(const BenchOptions& o) {
     r.title = "Benchmark " + c->name;
     r.description = c->description;
     for (int threads : o.threads) {
+      if (c->coupled) {
+        const bench::CoupledBenchResult m = bench::run_coupled_bench(*c, threads, o.steps);
+        fmt::print("{}\n", bench::coupled_bench_line(*c, threads, m));
+        std::fflush(stdout);
+        bench::add_coupled_bench_metrics(m, threads, r);
+        r.wall_time_s += m.wall;
+        continue;
+      }
       const double rss0 = resident_bytes();
       dem::DemSystem sys = bench::prepare_bench_system(*c, threads);
       const double rss1 = resident_bytes();
@@ -258,7 +268,8 @@ CommandBody register_bench(CLI::App& app) {
   sub->add_option("--threads", opts->threads, "thread counts to run")
       ->delimiter(',')
       ->capture_default_str();
-  sub->add_option("--steps", opts->steps, "timed steps (default: the case's own)");
+  sub->add_option("--steps", opts->steps,
+                  "timed steps (default: the case's own; gas steps for coupled-kuwagi)");
   sub->add_option("-o,--output", opts->output,
                   "results root: one folder per case, <root>/<case> (each absent, empty or a "
                   "previous bench result of that case, else refused before the benchmark)")

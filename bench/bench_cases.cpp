@@ -1,6 +1,8 @@
 // Benchmark cases (see bench_cases.hpp).
 #include "bench/bench_cases.hpp"
 
+#include "bench/coupled_kuwagi.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -133,6 +135,7 @@ std::vector<BenchCase> all_bench_cases() {
                                   : std::string()),
                    [tiles] { return bed_3d(tiles); }, 30000,
                    std::size_t{tiles == 4 ? 2000u : 5000u}, tiles});
+  out.push_back(coupled_kuwagi_bench_case());
   for (auto& b : out) {
     auto make = b.make_config;
     b.make_config = [make] {
@@ -176,6 +179,8 @@ dem::DemSystem relax_from_settled_linear(const BenchCase& c, const dem::DemSyste
 }
 
 dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
+  if (c.coupled)
+    throw InputError("bench case " + c.name + ": a coupled bed, prepared by run_coupled_bench");
   if (c.from_settled_linear) {
     // Settle with the linear spring (cheap at 1e-6 s), then switch the law and relax.
     return relax_from_settled_linear(c, prepare_bench_system(settled_2d(), threads), threads);

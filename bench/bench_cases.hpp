@@ -22,6 +22,9 @@ struct BenchCase {
   int tiles = 1;                 ///< 3D: the settled 7000-shot cell tiled tiles x tiles
   /// Start from the settled-2d bed (linear spring) and relax settle_steps with this law.
   bool from_settled_linear = false;
+  /// A coupled gas-DEM bed (bench/coupled_kuwagi.hpp): steps and settle_steps count gas
+  /// steps; run by run_coupled_bench, not prepare_bench_system.
+  bool coupled = false;
 };
 
 /// All benchmark cases, in report order.

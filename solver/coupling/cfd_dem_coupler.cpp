@@ -2,6 +2,7 @@
 #include "solver/coupling/cfd_dem_coupler.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "solver/core/error.hpp"
@@ -99,12 +100,26 @@ void CfdDemCoupler::apply_particle_forces() {
 }
 
 fluid::SimpleReport CfdDemCoupler::step() {
+  using clock = std::chrono::steady_clock;
+  const auto seconds = [](clock::time_point a, clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  const auto t0 = clock::now();
   map_particles();
   gas_->set_voidage(voidage_.voidage);
   compute_coefficients();
+  const auto t1 = clock::now();
   const fluid::SimpleReport rep = gas_->advance(dt_gas_);
+  const auto t2 = clock::now();
   apply_particle_forces();
+  const auto t3 = clock::now();
   dem_->advance(static_cast<std::size_t>(settings_.dem_substeps));
+  const auto t4 = clock::now();
+  times_.mapping += seconds(t0, t1);
+  times_.gas += seconds(t1, t2);
+  times_.particle_forces += seconds(t2, t3);
+  times_.dem += seconds(t3, t4);
+  ++times_.steps;
   return rep;
 }
 

@@ -55,6 +55,19 @@ struct CouplerSettings {
 /// K30 buoyancy is defined for the Kuwagi law only).
 void validate(const CouplerSettings& s);
 
+/// Wall time spent in the parts of the coupled steps so far [s] (steady clock): the
+/// particle-to-cell mapping, voidage and drag coefficients (steps 1-2), the gas
+/// solve (3), the particle forces (4) and the DEM sub-steps (5).
+struct CouplerTimes {
+  double mapping = 0;
+  double gas = 0;
+  double particle_forces = 0;
+  double dem = 0;
+  long steps = 0;
+  double coupling() const { return mapping + particle_forces; }
+  double total() const { return mapping + gas + particle_forces + dem; }
+};
+
 /// Sums of the last force evaluation (x, y), for balances and diagnostics.
 struct ExchangeBalance {
   Vec3 particle_drag = Vec3::Zero();      ///< sum_i F_drag,i [N]
@@ -83,6 +96,7 @@ class CfdDemCoupler {
   const GasDragInput& gas_drag() const { return drag_; }
   const GasAtCells& gas_at_cells() const { return cells_; }
   const ExchangeBalance& balance() const { return balance_; }
+  const CouplerTimes& times() const { return times_; }
   const ParticleCellMap& map() const { return map_; }
   const fluid::GeometryMask& mask() const { return *mask_; }
   /// Fluid force on particle i of the last evaluation [N].
@@ -104,6 +118,7 @@ class CfdDemCoupler {
   GasDragInput drag_;
   GasAtCells cells_;
   ExchangeBalance balance_;
+  CouplerTimes times_;
   std::vector<double> fluid_volume_;
 };
 
