@@ -1,6 +1,8 @@
 // Fixed-pattern five-point systems and their solvers (see five_point_system.hpp).
 #include "solver/fluid/five_point_system.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "solver/core/error.hpp"
@@ -43,22 +45,6 @@ void FivePointSystem::clear() {
   b_.setZero();
 }
 
-int FivePointSystem::neighbour_row(int r, Neighbour n) const {
-  switch (n) {
-    case Neighbour::diag:
-      return r;
-    case Neighbour::minus0:
-      return r - 1;
-    case Neighbour::plus0:
-      return r + 1;
-    case Neighbour::minus1:
-      return r - m0_;
-    case Neighbour::plus1:
-      return r + m0_;
-  }
-  return r;
-}
-
 int MomentumLinearSolver::solve(const FivePointSystem& s, Eigen::VectorXd& x, double tol,
                                 int max_iter) {
   solver_.setTolerance(tol);
@@ -71,9 +57,12 @@ int MomentumLinearSolver::solve(const FivePointSystem& s, Eigen::VectorXd& x, do
   return static_cast<int>(solver_.iterations());
 }
 
-int PressureLinearSolver::solve(const FivePointSystem& s, Eigen::VectorXd& x, double tol,
-                                int max_iter) {
-  if (kind_ == PressureSolverKind::direct) {
+void PressureLinearSolver::factorize(const FivePointSystem& s) {
+  banded_ = BandedCholesky::bandwidth(s) <= kBandedPressureLimit;
+  if (banded_) {
+    if (!band_.factorize(s))
+      throw NumericalError("gas pressure correction: band Cholesky factorisation failed");
+  } else {
     if (!analysed_) {
       ldlt_.analyzePattern(s.matrix());
       analysed_ = true;
@@ -81,9 +70,72 @@ int PressureLinearSolver::solve(const FivePointSystem& s, Eigen::VectorXd& x, do
     ldlt_.factorize(s.matrix());
     if (ldlt_.info() != Eigen::Success)
       throw NumericalError("gas pressure correction: LDL^T factorisation failed");
-    x = ldlt_.solve(s.rhs());
+  }
+  factored_ = true;
+  refactor_ = false;
+  ++factorisations_;
+}
+
+void PressureLinearSolver::apply_factor(const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+  if (banded_)
+    band_.solve(r, z);
+  else
+    z = ldlt_.solve(r);
+}
+
+bool PressureLinearSolver::reuse_factor(const FivePointSystem& s, Eigen::VectorXd& x,
+                                        double relative_tolerance, double absolute_tolerance,
+                                        int& iterations) {
+  const Eigen::SparseMatrix<double>& a = s.matrix();
+  const Eigen::VectorXd& b = s.rhs();
+  const double b_norm = b.norm();
+  iterations = 0;
+  if (!(b_norm > 0)) {
+    x.setZero();
+    return true;
+  }
+  const double limit = std::max(relative_tolerance * b_norm, absolute_tolerance);
+  r_.noalias() = b - a * x;
+  if (!(r_.norm() > limit)) return true;
+  apply_factor(r_, z_);
+  p_ = z_;
+  double rz = r_.dot(z_);
+  while (iterations < kMaxReuseIterations) {
+    ++iterations;
+    q_.noalias() = a * p_;
+    const double pq = p_.dot(q_);
+    if (!(pq > 0)) return false;  // the old factor no longer fits (or breakdown)
+    const double alpha = rz / pq;
+    x += alpha * p_;
+    r_ -= alpha * q_;
+    if (!(r_.norm() > limit)) return std::isfinite(r_.norm());
+    apply_factor(r_, z_);
+    const double rz_new = r_.dot(z_);
+    p_ = z_ + (rz_new / rz) * p_;
+    rz = rz_new;
+  }
+  return false;
+}
+
+int PressureLinearSolver::solve(const FivePointSystem& s, Eigen::VectorXd& x, double tol,
+                                int max_iter, double absolute_tolerance) {
+  if (kind_ == PressureSolverKind::direct) {
+    if (x.size() != s.size()) x = Eigen::VectorXd::Zero(s.size());
+    int iterations = 0;
+    if (factored_ && !refactor_) {
+      const Eigen::VectorXd start = x;
+      if (reuse_factor(s, x, std::min(tol, kDirectPressureTolerance), absolute_tolerance,
+                       iterations) &&
+          x.allFinite()) {
+        refactor_ = iterations > kRefactorIterations;
+        return iterations;
+      }
+      x = start;
+    }
+    factorize(s);
+    apply_factor(s.rhs(), x);
     if (!x.allFinite()) throw NumericalError("gas pressure correction: non-finite solution");
-    return 1;
+    return 0;
   }
   cg_.setTolerance(tol);
   cg_.setMaxIterations(max_iter);

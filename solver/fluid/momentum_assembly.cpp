@@ -90,7 +90,8 @@ MomentumAssembly assemble_momentum(GasState& s, int a, double relaxation, bool c
       if (has_p) {
         const int nx = L.node(k + 1, l);
         const double area = 0.5 * (A[r] + A[nx]);
-        node_face(0.5 * (F[r] + F[nx]), 2.0 * mu * eps[cp] * area / ha, L.along_plus());
+        node_face(0.5 * (F[r] + F[nx]), mu > 0 ? 2.0 * mu * eps[cp] * area / ha : 0.0,
+                  L.along_plus());
         if (mu > 0) b -= (2.0 / 3.0) * mu * eps[cp] * s.divergence[cp] * area;
       } else {
         open_face(F[r]);
@@ -98,7 +99,8 @@ MomentumAssembly assemble_momentum(GasState& s, int a, double relaxation, bool c
       if (has_w) {
         const int nx = L.node(k - 1, l);
         const double area = 0.5 * (A[r] + A[nx]);
-        node_face(-0.5 * (F[r] + F[nx]), 2.0 * mu * eps[cw] * area / ha, L.along_minus());
+        node_face(-0.5 * (F[r] + F[nx]), mu > 0 ? 2.0 * mu * eps[cw] * area / ha : 0.0,
+                  L.along_minus());
         if (mu > 0) b += (2.0 / 3.0) * mu * eps[cw] * s.divergence[cw] * area;
       } else {
         open_face(-F[r]);
@@ -118,16 +120,17 @@ MomentumAssembly assemble_momentum(GasState& s, int a, double relaxation, bool c
         if (!boundary) {
           const Neighbour dir = side == 0 ? L.across_plus() : L.across_minus();
           const int nbr = sys.neighbour_row(r, dir);
-          eps_c = corner_voidage(s, a, k, m, has_w, has_p);
+          // Without viscosity the diffusion coefficient is 0 whatever eps_c is.
+          if (mu > 0) eps_c = corner_voidage(s, a, k, m, has_w, has_p);
           // A neighbour closed by a cut wall: its shear comes from cut_wall_shear.
           const bool cut_closed = s.mask.has_cut_walls && type[nbr] == NodeType::fixed &&
                                   !(s.metrics.open_area[a][nbr] > 0);
-          node_face(fo, cut_closed ? 0.0 : mu * eps_c * area / hb, dir);
+          node_face(fo, cut_closed || !(mu > 0) ? 0.0 : mu * eps_c * area / hb, dir);
           transpose = true;
         } else {
           const Side bs = m == 0 ? L.side_across_low() : L.side_across_high();
           const TangentialCondition tc = s.tangential[static_cast<int>(bs)][k];
-          if (tc != TangentialCondition::zero_shear) {
+          if (tc != TangentialCondition::zero_shear && mu > 0) {
             const int row = m == 0 ? 0 : nb - 1;
             double sv = 0, se = 0;
             for (int col : {k - 1, k}) {
@@ -140,7 +143,8 @@ MomentumAssembly assemble_momentum(GasState& s, int a, double relaxation, bool c
             transpose = true;
           }
           if (tc == TangentialCondition::dirichlet)
-            value_face(fo, mu * eps_c * area / (0.5 * hb), s.bc.side(bs).tangential_velocity[k]);
+            value_face(fo, mu > 0 ? mu * eps_c * area / (0.5 * hb) : 0.0,
+                       s.bc.side(bs).tangential_velocity[k]);
           else
             open_face(fo);
         }

@@ -1,8 +1,11 @@
 // SIMPLE driver of the gas phase (see simple_solver.hpp).
 #include "solver/fluid/simple_solver.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <string>
 
 #include "solver/core/error.hpp"
@@ -13,6 +16,10 @@
 
 namespace fbvv::fluid {
 namespace {
+
+/// Residual of the pressure correction accepted by the direct solver, as a fraction of
+/// mass_tolerance x the reference mass flow.
+constexpr double kPressureImbalanceFraction = 1e-3;
 
 void check_cells(const Eigen::VectorXd& x, const StaggeredGrid& g, const char* name) {
   if (x.size() != g.cell_count())
@@ -170,6 +177,7 @@ SimpleReport GasSolver::solve_steady() {
 }
 
 SimpleReport GasSolver::iterate() {
+  parallel_ = omp_get_max_threads() > 1 && !omp_in_parallel();
   SimpleReport rep;
   apply_fixed_values(state_);
   update_fluxes(state_);
@@ -177,27 +185,45 @@ SimpleReport GasSolver::iterate() {
     rep.iterations = it;
     update_divergence(state_);
     MomentumAssembly m[2];
-    for (int a = 0; a < 2; ++a) {
-      auto& sys = momentum_system_[a];
-      m[a] = assemble_momentum(state_, a, settings_.velocity_relaxation, settings_.consistent, sys);
-      // Increment form: A du = b - A u, so the outer convergence is not limited by
-      // the inner tolerance.
-      Eigen::VectorXd rhs = sys.residual(state_.velocity[a]);
-      sys.rhs().swap(rhs);
-      Eigen::VectorXd du = Eigen::VectorXd::Zero(sys.size());
-      if (sys.rhs().squaredNorm() > 0)
-        momentum_solver_[a].solve(sys, du, settings_.linear_tolerance,
-                                  settings_.linear_max_iterations);
-      state_.velocity[a] += du;
-    }
+    std::exception_ptr failure[2];
+    auto predict = [&](int a) {
+      try {
+        auto& sys = momentum_system_[a];
+        m[a] =
+            assemble_momentum(state_, a, settings_.velocity_relaxation, settings_.consistent, sys);
+        // Increment form: A du = b - A u, so the outer convergence is not limited by
+        // the inner tolerance.
+        Eigen::VectorXd rhs = sys.residual(state_.velocity[a]);
+        sys.rhs().swap(rhs);
+        Eigen::VectorXd du = Eigen::VectorXd::Zero(sys.size());
+        if (sys.rhs().squaredNorm() > 0)
+          momentum_solver_[a].solve(sys, du, settings_.linear_tolerance,
+                                    settings_.linear_max_iterations);
+        state_.velocity[a] += du;
+      } catch (...) {
+        failure[a] = std::current_exception();
+      }
+    };
+    // Without viscous stresses the v equations read nothing the u update changes (the
+    // fluxes are updated after both), so the components are predicted at once on two
+    // threads, with the same result as one after the other.
+    const bool independent = !(state_.physics.viscous_stress && state_.gas.viscosity > 0);
+#pragma omp parallel for num_threads(2) schedule(static, 1) if (independent && parallel_)
+    for (int a = 0; a < 2; ++a) predict(a);
+    for (const auto& f : failure)
+      if (f) std::rethrow_exception(f);
     const double scale = std::max(m[0].scale_sum, m[1].scale_sum);
     for (int a = 0; a < 2; ++a)
       rep.momentum_residual[a] = scale > 0 ? m[a].residual_sum / scale : 0.0;
     update_fluxes(state_);
     rep.mass_residual = assemble_pressure_correction(state_, pressure_system_);
     p_correction_.setZero();
+    // The remaining imbalance of the corrected fluxes (the correction's residual) need
+    // only lie well below the mass tolerance: a thousandth of it, as a 2-norm.
+    const double imbalance_limit =
+        kPressureImbalanceFraction * settings_.mass_tolerance * reference_mass_flow(state_);
     pressure_solver_.solve(pressure_system_, p_correction_, settings_.linear_tolerance * 1e-3,
-                           settings_.linear_max_iterations);
+                           settings_.linear_max_iterations, imbalance_limit);
     apply_pressure_correction(state_, p_correction_, settings_.pressure_relaxation);
     if (!state_.velocity[0].allFinite() || !state_.velocity[1].allFinite() ||
         !state_.pressure.allFinite())

@@ -98,6 +98,7 @@ class GasSolver {
   MomentumLinearSolver momentum_solver_[2];
   PressureLinearSolver pressure_solver_;
   Eigen::VectorXd p_correction_;
+  bool parallel_ = false;  ///< predict the two momentum components on two threads
 };
 
 void validate_simple(const SimpleSettings& s);
