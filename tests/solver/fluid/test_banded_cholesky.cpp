@@ -87,3 +87,58 @@ TEST(PressureLinearSolver, DirectSolverUsesTheBandOnNarrowLattices) {
     EXPECT_LT(s.residual(x).cwiseAbs().maxCoeff(), 1e-9) << m0 << "x" << m1;
   }
 }
+
+TEST(PressureLinearSolver, ReusesItsFactorOnANearbyMatrix) {
+  // The coefficients change by ~0.1 %, as late in SIMPLE iterations: the held factor
+  // preconditions a few conjugate-gradient iterations instead of a new factorisation,
+  // and the solution still meets the tolerance.
+  FivePointSystem s(21, 82);
+  PressureLinearSolver direct(PressureSolverKind::direct);
+  assemble_random_spd(s, 9, 1e-3);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(s.size());
+  EXPECT_EQ(direct.solve(s, x, 1e-6, 100), 0);  // the first solve factorises
+  EXPECT_EQ(direct.factorisations(), 1);
+  fbvv::Random rng(4);
+  for (int r = 0; r < s.size(); ++r) {
+    s.coeff(r, Neighbour::diag) *= 1 + 1e-3 * rng.uniform();
+    s.rhs()[r] = rng.uniform(-1, 1);
+  }
+  x.setZero();
+  const int iterations = direct.solve(s, x, 1e-6, 100);
+  EXPECT_GT(iterations, 0);
+  EXPECT_LE(iterations, kMaxReuseIterations);
+  EXPECT_EQ(direct.factorisations(), 1);
+  EXPECT_LE(s.residual(x).norm(), 1e-6 * s.rhs().norm());
+}
+
+TEST(PressureLinearSolver, RefactorisesAMatrixFarFromItsFactor) {
+  // A new matrix the old factor does not fit: still solved to the tolerance, by a fresh
+  // factorisation, which later nearby solves then reuse.
+  FivePointSystem s(21, 82);
+  PressureLinearSolver direct(PressureSolverKind::direct);
+  assemble_random_spd(s, 1, 1e-3);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(s.size());
+  direct.solve(s, x, 1e-6, 100);
+  assemble_random_spd(s, 2, 10.0);  // other couplings, a far larger diagonal
+  for (int k = 0; k < 3; ++k) {
+    x.setZero();
+    direct.solve(s, x, 1e-6, 100);
+    EXPECT_LE(s.residual(x).norm(), 1e-6 * s.rhs().norm());
+  }
+  EXPECT_LE(direct.factorisations(), 2);
+  EXPECT_GE(direct.factorisations(), 1);
+}
+
+TEST(PressureLinearSolver, AbsoluteToleranceStopsEarly) {
+  FivePointSystem s(21, 82);
+  PressureLinearSolver direct(PressureSolverKind::direct);
+  assemble_random_spd(s, 3, 1e-3);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(s.size());
+  direct.solve(s, x, 1e-6, 100);
+  // A right-hand side already below the absolute tolerance needs no iteration.
+  s.rhs() *= 1e-12;
+  x.setZero();
+  EXPECT_EQ(direct.solve(s, x, 1e-6, 100, 2 * s.rhs().norm()), 0);
+  EXPECT_EQ(x.norm(), 0.0);
+  EXPECT_EQ(direct.factorisations(), 1);
+}
