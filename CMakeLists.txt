@@ -76,7 +76,7 @@ fbvv_library(io       DIR solver/io solver/laws DEPS fbvv_core fbvv_contact fbvv
 fbvv_library(contact  DIR solver/contact  DEPS fbvv_core)
 fbvv_library(dem      DIR solver/dem      DEPS fbvv_core fbvv_contact OpenMP::OpenMP_CXX)
 fbvv_library(analysis DIR solver/analysis DEPS fbvv_core GSL::gsl)
-fbvv_library(fluid    DIR solver/fluid    DEPS fbvv_core)
+fbvv_library(fluid    DIR solver/fluid    DEPS fbvv_core OpenMP::OpenMP_CXX)
 fbvv_library(coupling DIR solver/coupling DEPS fbvv_core fbvv_fluid fbvv_dem)
 fbvv_library(sim      DIR solver/sim      DEPS fbvv_io fbvv_dem fbvv_analysis fbvv_coupling fbvv_results)
 # The contact-law units (solver/laws/): their case face is compiled with io, their
@@ -86,6 +86,9 @@ target_link_libraries(fbvv_laws INTERFACE fbvv_io fbvv_dem)
 
 # Throughput benchmark cases (fbvv bench).
 fbvv_library(bench    DIR bench           DEPS fbvv_sim)
+# The coupled bench case reads the kuwagi2000 base case from validation/.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/bench/coupled_kuwagi.cpp
+                            PROPERTIES COMPILE_DEFINITIONS FBVV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Report and gate: results files in, figures/pages/verdicts out. No solver link.
 fbvv_library(report   DIR reports         DEPS fbvv_results fbvv_toml_input fmt::fmt toml11::toml11)
