@@ -7,7 +7,7 @@
 
 #include "results/metric_builders.hpp"
 
-#include "solver/core/error.hpp"
+#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/build_system.hpp"
 
@@ -43,6 +43,7 @@ io::Case coupled_config(int threads) {
     cfg.particles.list.push_back(s);
   }
   cfg.simulation.threads = threads;
+  cfg.simulation.adapt_threads = false;  // a benchmark measures the thread count it is given
   return cfg;
 }
 
