@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "solver/core/constants.hpp"
 #include "common/error.hpp"
+#include "solver/core/constants.hpp"
 #include "solver/core/random.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/build_system.hpp"
@@ -56,7 +56,10 @@ io::Case bed_2d(bool hertz, double spacing, double speed, std::uint64_t seed) {
   const double row_h = pitch * std::sqrt(3.0) / 2;
   const std::size_t rows = (kN + per_row - 1) / per_row;
   c.domain.min = Vec3(0, 0, 0);
-  c.domain.max = Vec3(kWidth2d, kD + rows * row_h + 20 * kD, 0);
+  // Headroom: 20 diameters, and three times the height the initial speed reaches
+  // (collisions hand one shot more than its own energy); the top is open, not a wall.
+  const double headroom = 20 * kD + 3.0 * speed * speed / (2 * 9.81);
+  c.domain.max = Vec3(kWidth2d, kD + rows * row_h + headroom, 0);
   c.walls = {{"floor", Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3::Zero()},
              {"left", Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3::Zero()},
              {"right", Vec3(kWidth2d, 0, 0), Vec3(-1, 0, 0), Vec3::Zero()}};
@@ -189,7 +192,7 @@ dem::DemSystem prepare_bench_system(const BenchCase& c, int threads) {
   if (c.tiles <= 1) {
     io::Case cfg = c.make_config();
     cfg.simulation.threads = threads;
-  cfg.simulation.adapt_threads = false;  // a benchmark measures the thread count it is given
+    cfg.simulation.adapt_threads = false;  // a benchmark measures the thread count it is given
     dem::DemSystem sys = sim::build_dem_system(cfg);
     advance_bench(sys, c, c.settle_steps, "while settling");
     return sys;

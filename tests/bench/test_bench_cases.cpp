@@ -76,6 +76,15 @@ TEST(BenchCases, Agitated2dLosesEnergy) {
   EXPECT_LT(e1, e0 + 1e-6 * std::abs(e0));
 }
 
+TEST(BenchCases, Agitated2dStaysInItsBoxForItsTimedSteps) {
+  // The whole benchmark (its default timed steps): the open top of the box must be
+  // high enough for the shots that collisions throw up (one reaches 51.7 mm).
+  const BenchCase& c = bench_case("agitated-2d");
+  dem::DemSystem sys = prepare_bench_system(c, kThreads);
+  ASSERT_NO_THROW(advance_bench(sys, c, c.steps, "while timing"));
+  EXPECT_EQ(sys.particles().size(), kN);
+}
+
 TEST(BenchCases, Settled3dLiesBetweenRandomCloseAndSimpleCubicPacking) {
   dem::DemSystem sys = prepare_bench_system(bench_case("settled-3d-7k"), kThreads);
   const BedPhysics b = bed_physics(sys);
