@@ -68,7 +68,11 @@ void ThreadBudget::apply(int threads) {
 int ThreadBudget::update() {
   if (!adaptive_ || requested_ <= 1) return threads_;
   const double now = seconds(CLOCK_MONOTONIC);
-  if (now - last_.wall < interval_) return threads_;
+  // The first look comes after 0.1 s (a run that starts on a busy machine should not
+  // spend its first interval oversubscribed), later ones every interval.
+  const double wait = measured_ ? interval_ : std::min(interval_, 0.1);
+  if (now - last_.wall < wait) return threads_;
+  measured_ = true;
   const Sample s = sample();
   if (s.valid && last_.valid && s.total > last_.total) {
     const double wall = s.wall - last_.wall;

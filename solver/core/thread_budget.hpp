@@ -9,7 +9,7 @@
 // The measure: over the last interval, the cores the other programs kept busy =
 // (busy time of all cores, /proc/stat) - (this process's CPU time); the threads =
 // the cores left (of those this process may use), rounded, within [1, requested]. Read at most
-// every `interval` seconds of wall time (a read costs ~20 us).
+// every `interval` seconds of wall time, the first after 0.1 s (a read costs ~20 us).
 #pragma once
 #include <cstdint>
 
@@ -47,6 +47,7 @@ class ThreadBudget {
   int cores_ = 1;
   int threads_ = 1;
   Sample last_;
+  bool measured_ = false;  ///< the first look (after 0.1 s) was taken
 };
 
 }  // namespace fbvv
