@@ -65,6 +65,13 @@ void ThreadBudget::apply(int threads) {
   omp_set_num_threads(threads_);
 }
 
+int ThreadBudget::threads_for(int requested, int own_cores, double online, double machine_busy,
+                              double own_busy) {
+  const double others = std::max(0.0, machine_busy - own_busy);
+  const double free = std::min(static_cast<double>(own_cores), online - others);
+  return std::clamp(static_cast<int>(std::floor(free + 0.25)), 1, std::max(1, requested));
+}
+
 int ThreadBudget::update() {
   if (!adaptive_ || requested_ <= 1) return threads_;
   const double now = seconds(CLOCK_MONOTONIC);
@@ -81,9 +88,7 @@ int ThreadBudget::update() {
     const double online = static_cast<double>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
     const double machine = online * static_cast<double>(s.busy - last_.busy) / ticks;
     const double own = wall > 0 ? (s.own_cpu - last_.own_cpu) / wall : 0.0;
-    const double others = std::max(0.0, machine - own);
-    const double free = std::min(static_cast<double>(cores_), online - others);
-    apply(std::clamp(static_cast<int>(std::floor(free + 0.25)), 1, requested_));
+    apply(threads_for(requested_, cores_, online, machine, own));
   }
   last_ = s;
   return threads_;

@@ -30,6 +30,12 @@ class ThreadBudget {
   /// Cores this process may run on (sched_getaffinity; at least 1).
   static int available_cores();
 
+  /// The decision: `own_cores` this process may use of `online` cores on the machine,
+  /// `machine_busy` cores busy in all and `own_busy` of them this process's over the
+  /// last interval; the threads to use, within [1, requested].
+  static int threads_for(int requested, int own_cores, double online, double machine_busy,
+                         double own_busy);
+
  private:
   struct Sample {
     double wall = 0;          ///< [s]
