@@ -30,9 +30,6 @@ DemSystem::DemSystem(ParticleStore particles, std::vector<Wall> walls, ContactLa
   list_settings_.dimension = settings_.dimension;
   list_settings_.parallel_threshold =
       static_cast<std::size_t>(std::max<std::ptrdiff_t>(settings_.parallel_threshold, 0));
-  // Laws acting at negative overlap (vdW up to h_max) widen the neighbour search. JKR
-  // contacts form on touching (range 0); formed ones at negative overlap are kept in
-  // the list by PairState::active().
   // Laws acting at negative overlap (vdW up to h_max) widen the neighbour search; JKR
   // contacts form on touching (range 0) and formed ones are kept by PairState::active().
   std::visit(

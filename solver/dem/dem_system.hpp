@@ -1,6 +1,7 @@
-// The DEM system: particles, walls, neighbour list with contact history, a contact
-// law pair, and the time integrator (Kuwagi 2000 Eq. 3–4 with the Eq. 34–37 or
-// Hertz–Mindlin contacts).
+// The DEM system: particles, walls, neighbour list with contact history, the contact
+// laws of one registered law unit (solver/laws/registry.hpp), and the time integrator
+// (Kuwagi 2000 Eq. 3–4). The force loop is one body for every law: the unit decides
+// which pairs act and what force they carry.
 //
 // Integrator: velocity Verlet (kick–drift–kick), second order for translation and
 // rotation. Dashpots depend on velocity, so the force at t_{n+1} is evaluated with
