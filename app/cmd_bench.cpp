@@ -14,12 +14,12 @@
 #include "app/commands.hpp"
 #include "bench/bench_cases.hpp"
 #include "bench/coupled_kuwagi.hpp"
+#include "common/error.hpp"
 #include "results/metric_builders.hpp"
 #include "results/result_target.hpp"
 #include "results/results.hpp"
 #include "solver/contact/damping.hpp"
 #include "solver/core/constants.hpp"
-#include "common/error.hpp"
 #include "solver/laws/registry.hpp"
 
 namespace fbvv::app {

@@ -7,11 +7,11 @@
 #include <optional>
 
 #include "app/commands.hpp"
+#include "common/error.hpp"
 #include "reports/acceptance.hpp"
 #include "reports/baseline.hpp"
 #include "reports/escape.hpp"
 #include "reports/gate.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::app {
 namespace {

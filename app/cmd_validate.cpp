@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "results/results.hpp"
 #include "common/error.hpp"
+#include "results/results.hpp"
 #include "validation/campaign.hpp"
 
 namespace fbvv::app {

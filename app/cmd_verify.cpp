@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "app/commands.hpp"
+#include "common/error.hpp"
 #include "fbvv/build_info.hpp"
 #include "results/results.hpp"
-#include "common/error.hpp"
 #include "verification/registry.hpp"
 
 namespace fbvv::app {

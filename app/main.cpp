@@ -9,8 +9,8 @@
 
 #include "app/commands.hpp"
 #include "app/interrupt_cleanup.hpp"
-#include "fbvv/build_info.hpp"
 #include "common/error.hpp"
+#include "fbvv/build_info.hpp"
 #include "solver/io/did_you_mean.hpp"
 
 namespace {

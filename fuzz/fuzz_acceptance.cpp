@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "reports/acceptance.hpp"
 #include "common/error.hpp"
+#include "reports/acceptance.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

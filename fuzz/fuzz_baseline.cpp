@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <filesystem>
 
+#include "common/error.hpp"
 #include "fuzz/scratch_dir.hpp"
 #include "reports/baseline.hpp"
-#include "common/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::filesystem::path file = fbvv::fuzz::scratch_dir() / "baseline.json";

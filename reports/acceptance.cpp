@@ -8,8 +8,8 @@
 #include <sstream>
 #include <toml.hpp>
 
-#include "results/bounded_file_read.hpp"
 #include "common/error.hpp"
+#include "results/bounded_file_read.hpp"
 #include "toml_input/hardened_toml.hpp"
 
 namespace fbvv::report {

@@ -4,11 +4,11 @@
 #include <ctime>
 #include <set>
 
+#include "common/error.hpp"
 #include "results/atomic_dir.hpp"
 #include "results/bounded_file_read.hpp"
 #include "results/provenance_json.hpp"
 #include "results/strict_json.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace fs = std::filesystem;

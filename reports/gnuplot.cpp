@@ -7,11 +7,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/error.hpp"
 #include "reports/escape.hpp"
 #include "reports/plot_data.hpp"
 #include "reports/process.hpp"
 #include "reports/text_file.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace fs = std::filesystem;

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "reports/text_file.hpp"
 #include "common/error.hpp"
+#include "reports/text_file.hpp"
 
 namespace fbvv::report {
 

@@ -8,13 +8,13 @@
 #include <set>
 #include <tuple>
 
+#include "common/error.hpp"
 #include "reports/escape.hpp"
 #include "reports/html_page.hpp"
 #include "reports/markdown_page.hpp"
 #include "reports/report_model.hpp"
 #include "reports/text_file.hpp"
 #include "results/atomic_dir.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace fs = std::filesystem;

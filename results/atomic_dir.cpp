@@ -21,8 +21,8 @@
 #include <sstream>
 #include <system_error>
 
-#include "results/result_target.hpp"
 #include "common/error.hpp"
+#include "results/result_target.hpp"
 
 namespace fbvv::results {
 namespace fs = std::filesystem;

@@ -5,6 +5,7 @@
 // within the size and row limits are read (bounded_file_read.hpp).
 #include <initializer_list>
 
+#include "common/error.hpp"
 #include "results/atomic_dir.hpp"
 #include "results/bounded_file_read.hpp"
 #include "results/json_number.hpp"
@@ -13,7 +14,6 @@
 #include "results/series_csv.hpp"
 #include "results/strict_json.hpp"
 #include "results/validate.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace fs = std::filesystem;

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/error.hpp"
 #include "results/atomic_dir.hpp"
 #include "results/results.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace fs = std::filesystem;

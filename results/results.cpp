@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string_view>
 
-#include "results/atomic_dir.hpp"
 #include "common/error.hpp"
+#include "results/atomic_dir.hpp"
 
 namespace fbvv::results {
 

@@ -3,8 +3,8 @@
 
 #include <string_view>
 
-#include "results/json_number.hpp"
 #include "common/error.hpp"
+#include "results/json_number.hpp"
 
 namespace fbvv::results {
 

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/error.hpp"
 #include "results/atomic_dir.hpp"
 #include "results/result_target.hpp"
-#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/progress.hpp"
 #include "solver/sim/run_case.hpp"

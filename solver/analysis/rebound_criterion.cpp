@@ -8,8 +8,8 @@
 #include <limits>
 #include <string>
 
-#include "solver/core/constants.hpp"
 #include "common/error.hpp"
+#include "solver/core/constants.hpp"
 
 namespace fbvv::analysis {
 namespace {

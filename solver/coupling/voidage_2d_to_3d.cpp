@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "solver/core/constants.hpp"
 #include "common/error.hpp"
+#include "solver/core/constants.hpp"
 
 namespace fbvv::coupling {
 namespace {

@@ -14,9 +14,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "solver/laws/pair_state.hpp"
 #include "solver/dem/particle_store.hpp"
 #include "solver/dem/periodic_box.hpp"
+#include "solver/laws/pair_state.hpp"
 
 namespace fbvv::dem {
 

@@ -1,6 +1,6 @@
 // Run cost estimate and limits (see resource_estimate.hpp).
-#include "solver/laws/registry.hpp"
 #include "solver/io/resource_estimate.hpp"
+#include "solver/laws/registry.hpp"
 
 #include <fmt/core.h>
 #include <sys/statvfs.h>
@@ -11,8 +11,8 @@
 #include <limits>
 #include <system_error>
 
-#include "results/bounded_file_read.hpp"
 #include "common/error.hpp"
+#include "results/bounded_file_read.hpp"
 
 namespace fbvv::io {
 namespace {
@@ -51,7 +51,8 @@ double series_columns(const Case& c) {
 }  // namespace
 
 double series_row_limit(const Case& c) {
-  const double widest = std::max({10.0, writes_agglomerates(c) ? 14.0 : 0.0, wall_force_columns(c)});
+  const double widest =
+      std::max({10.0, writes_agglomerates(c) ? 14.0 : 0.0, wall_force_columns(c)});
   const double by_size =
       std::floor(static_cast<double>(results::max_series_csv_bytes) / (widest * kTextPerValue));
   return std::min(static_cast<double>(results::max_series_rows), by_size);

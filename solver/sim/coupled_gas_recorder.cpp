@@ -3,9 +3,9 @@
 
 #include <cmath>
 
+#include "common/error.hpp"
 #include "results/metric_builders.hpp"
 #include "solver/analysis/ums_extraction.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::sim {
 

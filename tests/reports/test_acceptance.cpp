@@ -2,9 +2,9 @@
 // that name the offending key.
 #include <gtest/gtest.h>
 
+#include "common/error.hpp"
 #include "report_fixtures.hpp"
 #include "reports/acceptance.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace {

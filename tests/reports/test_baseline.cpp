@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "common/error.hpp"
 #include "report_fixtures.hpp"
 #include "reports/baseline.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace {

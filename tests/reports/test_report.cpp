@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "common/error.hpp"
 #include "report_fixtures.hpp"
 #include "reports/report.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::report {
 namespace {

@@ -7,9 +7,9 @@
 #include <functional>
 #include <string>
 
+#include "common/error.hpp"
 #include "results/bounded_file_read.hpp"
 #include "sample_result.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

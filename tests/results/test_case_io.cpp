@@ -6,9 +6,9 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "common/error.hpp"
 #include "results/results.hpp"
 #include "sample_result.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

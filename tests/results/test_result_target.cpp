@@ -3,11 +3,11 @@
 // previous result of the same suite and case; anything else is refused and kept.
 #include <gtest/gtest.h>
 
+#include "common/error.hpp"
 #include "results/atomic_dir.hpp"
 #include "results/result_target.hpp"
 #include "results/results.hpp"
 #include "sample_result.hpp"
-#include "common/error.hpp"
 
 namespace fbvv::results {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "results/series_csv.hpp"
 #include "common/error.hpp"
+#include "results/series_csv.hpp"
 
 namespace fbvv::results {
 namespace {

@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "results/strict_json.hpp"
 #include "common/error.hpp"
+#include "results/strict_json.hpp"
 
 namespace fbvv::results {
 namespace {

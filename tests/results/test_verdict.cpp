@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "results/results.hpp"
 #include "common/error.hpp"
+#include "results/results.hpp"
 
 namespace fbvv::results {
 namespace {

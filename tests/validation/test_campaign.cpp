@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "results/metric_builders.hpp"
 #include "common/error.hpp"
+#include "results/metric_builders.hpp"
 #include "solver/io/case_file.hpp"
 #include "tests/solver/io/case_text.hpp"
 #include "validation/campaign.hpp"

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "common/error.hpp"
 #include "results/metric_builders.hpp"
 #include "solver/analysis/trend_tests.hpp"
-#include "common/error.hpp"
 #include "validation/campaign.hpp"
 #include "validation/reference_values.hpp"
 

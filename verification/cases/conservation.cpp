@@ -112,8 +112,7 @@ results::CaseResult run(const Context&) {
                                  "observed order of the max relative energy error (frictionless)"));
   r.metrics.push_back(info("energy_max_rel_error_dt_td40", errs[1], "1",
                            "max relative energy error at dt = t_d/40, frictionless"));
-  const Drift stick =
-      run_cluster(t_d / 40, INFINITY, "linear", t_end);
+  const Drift stick = run_cluster(t_d / 40, INFINITY, "linear", t_end);
   r.metrics.push_back(at_most("angular_momentum_drift_sticking", stick.angular_max_rel, 1e-12, "1",
                               "max |L(t) - L(0)| / scale with sticking friction (round-off)"));
   r.metrics.push_back(at_most("linear_momentum_drift_sticking", stick.momentum_max_rel, 1e-12, "1",

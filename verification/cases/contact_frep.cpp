@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
+#include "common/error.hpp"
 #include "solver/analysis/rebound_criterion.hpp"
 #include "solver/contact/damping.hpp"
 #include "solver/core/constants.hpp"
-#include "common/error.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/reference/cvode_integrator.hpp"
 #include "verification/registry.hpp"

@@ -19,9 +19,9 @@
 
 #include <cmath>
 
+#include "common/error.hpp"
 #include "solver/contact/linear_spring_dashpot.hpp"
 #include "solver/core/constants.hpp"
-#include "common/error.hpp"
 #include "verification/common/binary_impact.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/reference/cvode_integrator.hpp"

@@ -19,10 +19,10 @@
 #include <filesystem>
 #include <functional>
 
+#include "common/error.hpp"
 #include "solver/contact/damping.hpp"
 #include "solver/contact/hertz_mindlin.hpp"
 #include "solver/core/constants.hpp"
-#include "common/error.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/run_case.hpp"
 #include "verification/metric_helpers.hpp"

@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
+#include "common/error.hpp"
 #include "solver/contact/hertz_mindlin.hpp"
 #include "solver/contact/jkr.hpp"
 #include "solver/contact/van_der_waals.hpp"
 #include "solver/core/constants.hpp"
-#include "common/error.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/reference/gsl_brent.hpp"
 #include "verification/registry.hpp"

@@ -21,11 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "common/error.hpp"
 #include "solver/contact/damping.hpp"
 #include "solver/contact/hertz_mindlin.hpp"
 #include "solver/contact/solid_bridge.hpp"
 #include "solver/core/constants.hpp"
-#include "common/error.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/reference/cvode_integrator.hpp"
 #include "verification/registry.hpp"

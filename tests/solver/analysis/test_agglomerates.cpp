@@ -7,8 +7,8 @@
 #include <random>
 #include <string>
 
-#include "solver/analysis/agglomerates.hpp"
 #include "common/error.hpp"
+#include "solver/analysis/agglomerates.hpp"
 
 namespace fbvv::analysis {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "solver/analysis/rebound_criterion.hpp"
 #include "common/error.hpp"
+#include "solver/analysis/rebound_criterion.hpp"
 
 namespace fbvv::analysis {
 namespace {

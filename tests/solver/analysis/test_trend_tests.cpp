@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "solver/analysis/trend_tests.hpp"
 #include "common/error.hpp"
+#include "solver/analysis/trend_tests.hpp"
 
 namespace fbvv::analysis {
 namespace {

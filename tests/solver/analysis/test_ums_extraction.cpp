@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "solver/analysis/ums_extraction.hpp"
 #include "common/error.hpp"
+#include "solver/analysis/ums_extraction.hpp"
 #include "solver/core/random.hpp"
 
 using namespace fbvv::analysis;

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "solver/core/constants.hpp"
 #include "common/error.hpp"
+#include "solver/core/constants.hpp"
 #include "solver/coupling/gidaspow_drag.hpp"
 #include "solver/coupling/wen_yu.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "solver/core/constants.hpp"
 #include "common/error.hpp"
+#include "solver/core/constants.hpp"
 #include "solver/coupling/kuwagi_drag.hpp"
 
 using namespace fbvv::coupling;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "solver/core/constants.hpp"
 #include "common/error.hpp"
+#include "solver/core/constants.hpp"
 #include "solver/coupling/voidage_2d_to_3d.hpp"
 
 using namespace fbvv::coupling;

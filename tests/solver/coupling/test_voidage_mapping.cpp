@@ -2,8 +2,8 @@
 // each particle in its own cell, 2D conversions at their limits, bad settings.
 #include <gtest/gtest.h>
 
-#include "solver/core/constants.hpp"
 #include "common/error.hpp"
+#include "solver/core/constants.hpp"
 #include "solver/core/random.hpp"
 #include "solver/coupling/voidage_mapping.hpp"
 

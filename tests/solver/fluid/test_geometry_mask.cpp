@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "solver/core/constants.hpp"
 #include "common/error.hpp"
+#include "solver/core/constants.hpp"
 #include "solver/fluid/geometry_mask.hpp"
 
 using namespace fbvv::fluid;
