@@ -85,7 +85,8 @@ TEST(DemSystem, ResultsDoNotDependOnThreadCount) {
     }
     DemSettings s = settings(3, 1e-6, Vec3(0, -9.81, 0), 0.02);
     s.threads = threads;
-    s.parallel_threshold = 0;  // really use the threads
+    s.adaptive_threads = false;  // the thread count under test, also on a busy machine
+    s.parallel_threshold = 0;    // really use the threads
     DemSystem sys(p, walls, hooke(500, 0.7, 0.4), s);
     sys.advance(3000);
     return sys.particles().position;

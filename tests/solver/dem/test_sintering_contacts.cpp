@@ -189,7 +189,8 @@ std::vector<Vec3> bed_positions(int threads, std::size_t* bonded) {
   DemSettings s = box_settings(2, 4e-3);
   s.gravity = Vec3(0, -9.81, 0);
   s.threads = threads;
-  s.parallel_threshold = 0;  // parallel loops even for this small system
+  s.adaptive_threads = false;  // the thread count under test, also on a busy machine
+  s.parallel_threshold = 0;    // parallel loops even for this small system
   Wall floor{"floor", Vec3(0, 1e-4, 0), Vec3::UnitY(), Vec3::Zero()};
   DemSystem sys(p, {floor}, sintering_laws(b, v), s);
   sys.advance(6000);
