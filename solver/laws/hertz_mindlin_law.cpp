@@ -16,7 +16,8 @@
 namespace fbvv::laws {
 
 bool HertzMindlinLaw::selected_by(const io::Case& c) {
-  return c.contact.model == kModel;
+  // Cohesive cases are the Hertz-Mindlin + van der Waals unit's.
+  return c.contact.model == kModel && c.cohesion.model == io::CohesionModel::none;
 }
 
 void HertzMindlinLaw::read_hertz_keys(io::TableReader& t, io::ContactSettings& c) {

@@ -27,7 +27,9 @@ contact::JkrEnergyConvention convention(const io::ContactSettings& cs) {
 }  // namespace
 
 bool JkrLaw::selected_by(const io::Case& c) {
-  return c.contact.model == kModel;
+  // Its adhesion is its own: no van der Waals on top, no sintering necks.
+  return c.contact.model == kModel && c.cohesion.model == io::CohesionModel::none &&
+         !c.sintering.enabled;
 }
 
 void JkrLaw::read_keys(io::TableReader& t, io::ContactSettings& c) {

@@ -91,6 +91,19 @@ TEST(LawRegistry, AnotherModelsKeyIsRefusedNamingItsModel) {
   }
 }
 
+TEST(LawRegistry, CohesionWithJkrIsRefusedNamingTheModelsThatTakeIt) {
+  try {
+    io::load_case_string(
+        case_text("model = \"jkr\"\nsurface_energy = 0.01",
+                  "[cohesion]\nmodel = \"van_der_waals\"\nhamaker_constant = 1e-19\n"),
+        "c.toml");
+    FAIL() << "van der Waals cohesion accepted (and ignored) under jkr";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cohesion.model"));
+    EXPECT_THAT(e.what(), HasSubstr("\"linear\""));
+  }
+}
+
 TEST(LawRegistry, AnUnknownModelListsTheRegisteredOnes) {
   try {
     io::load_case_string(case_text("model = \"dmt\""), "c.toml");
