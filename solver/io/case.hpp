@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/core/cone_geometry.hpp"
 #include "solver/core/vec.hpp"
 
 namespace fbvv::io {
@@ -231,6 +232,21 @@ struct GasSettings {
   double probe_interval = 1e-3;  ///< [s] between rows of the Delta P(t) series, > 0
 };
 
+/// The conical vessel ([cone]; docs/case-format.md, "Cone"): its walls (distributor
+/// plane, frustum, cylinder, optional lid) are added to the DEM, and a coupled gas phase
+/// runs on an axisymmetric r-z grid masked to it.
+struct ConeVessel {
+  bool enabled = false;
+  ConeGeometry geometry;
+  /// true: a lid closes the column top; false: particles that reach it leave (exit).
+  bool lid = false;
+  /// The particle domain: the full cone (360) or a sector of this angle [deg] between
+  /// two frictionless planes through the axis.
+  double sector_angle_deg = 360;
+  double wall_friction = -1;   ///< particle-vessel friction; < 0: contact.wall_friction
+  bool wall_cohesive = false;  ///< van der Waals on particle-vessel contacts (S2: off)
+};
+
 struct Case {
   std::string name;
   std::string source_path;    ///< file it came from ("" if built in code)
@@ -245,6 +261,7 @@ struct Case {
   ParticleSettings particles;
   OutputSettings output;
   GasSettings gas;
+  ConeVessel cone;
 };
 
 }  // namespace fbvv::io
