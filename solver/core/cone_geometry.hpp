@@ -14,11 +14,11 @@
 namespace fbvv {
 
 struct ConeGeometry {
-  double inlet_radius = 0.03;       ///< R_i [m] (S2: inlet diameter 0.06 m)
-  double top_radius = 0.06;         ///< R_o [m] (S2: top diameter 0.12 m), > R_i
-  double included_angle_deg = 30;   ///< gamma, the full cone angle [deg], in (0, 180)
-  double column_height = 0.25;      ///< distributor to the column top [m], >= cone_height()
-  double base_height = 0;           ///< y_0, the height of the distributor [m]
+  double inlet_radius = 0.03;      ///< R_i [m] (S2: inlet diameter 0.06 m)
+  double top_radius = 0.06;        ///< R_o [m] (S2: top diameter 0.12 m), > R_i
+  double included_angle_deg = 30;  ///< gamma, the full cone angle [deg], in (0, 180)
+  double column_height = 0.25;     ///< distributor to the column top [m], >= cone_height()
+  double base_height = 0;          ///< y_0, the height of the distributor [m]
 
   /// theta = gamma / 2 [rad].
   double half_angle() const { return 0.5 * included_angle_deg * constants::pi / 180.0; }

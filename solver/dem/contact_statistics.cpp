@@ -88,8 +88,9 @@ void ContactStatistics::observe(const DemSystem& sys) {
       if (!(f.overlap > 0)) continue;
       Sample cur;
       cur.t = t;
-      cur.normal = -wall.normal;
-      cur.overlap = p.radius[i] - wall.distance(p.position[i], t);
+      const WallPoint at = wall.nearest(p.position[i], t);
+      cur.normal = -at.normal;
+      cur.overlap = p.radius[i] - at.distance;
       cur.body[0] = body_of(p, i);
       cur.body[1].v = wall.velocity;
       cur.rate = (cur.body[0].v - wall.velocity).dot(cur.normal);

@@ -136,8 +136,8 @@ void DemSystem::handle_domain_exits() {
 void DemSystem::build_wall_candidates() {
   // Until the next build no particle moves more than skin/2, so one farther than
   // R + range + skin from a fixed wall cannot reach it; pairs with active history
-  // (a bonded neck holds at any separation) stay. A wall moving along its normal
-  // lists every particle.
+  // (a bonded neck holds at any separation) stay. A plane moving along its normal (a
+  // frustum moving at all) lists every particle.
   const auto& p = particles_;
   const std::size_t n = p.size();
   wall_candidates_.resize(walls_.walls.size());
@@ -145,7 +145,8 @@ void DemSystem::build_wall_candidates() {
     const Wall& wall = walls_.walls[w];
     std::vector<std::uint32_t>& list = wall_candidates_[w];
     list.clear();
-    const bool moves = wall.velocity.dot(wall.normal) != 0;
+    const bool moves = wall.frustum ? wall.velocity.squaredNorm() > 0
+                                    : wall.velocity.dot(wall.normal) != 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double reach = p.radius[i] + wall_range_ + settings_.skin;
       if (moves || wall.distance(p.position[i], time_) < reach || walls_.state[w * n + i].active())
@@ -203,11 +204,11 @@ contact::ContactGeometry DemSystem::pair_geometry(std::size_t i, std::size_t j, 
 }
 
 contact::ContactGeometry DemSystem::wall_geometry(std::size_t i, const Wall& w,
-                                                  double distance) const {
+                                                  const WallPoint& at) const {
   const auto& p = particles_;
   contact::ContactGeometry g;
-  g.normal = -w.normal;
-  g.overlap = p.radius[i] - distance;
+  g.normal = -at.normal;
+  g.overlap = p.radius[i] - at.distance;
   const laws::PairMasses pm = laws::wall_masses(p.radius[i], p.mass[i]);
   g.reduced_mass = pm.reduced_mass;
   g.particle_mass = pm.particle_mass;
@@ -352,7 +353,8 @@ void DemSystem::compute_forces(const LawPair<Model>& laws, double dt) {
       const std::size_t i = candidates[c];
       PairState& state = walls_.state[w * n + i];
       PairForce& out = wall_force_[w * n + i];
-      const double distance = wall.distance(p.position[i], time_next);
+      const WallPoint at = wall.nearest(p.position[i], time_next);
+      const double distance = at.distance;
       if (!Unit::interacts(wall_law, p.radius[i] - distance, p.radius[i], state)) {
         if (state.active()) state.reset();
         out = PairForce{};
@@ -364,7 +366,7 @@ void DemSystem::compute_forces(const LawPair<Model>& laws, double dt) {
         local.coefficients = Unit::coefficients(wall_law, local.masses);
       }
       const Entry& e = types != 0 ? table.walls[w * types + particle_type_[i]] : local;
-      contact::ContactGeometry g = wall_geometry(i, wall, distance);
+      contact::ContactGeometry g = wall_geometry(i, wall, at);
       const contact::ContactForce cf =
           Unit::force(wall_law, e.coefficients, g, state, time_next, dt);
       out.force = cf.force;
@@ -507,10 +509,10 @@ double DemSystem::elastic_energy(const LawPair<Model>& laws) const {
   const std::size_t n = p.size();
   for (std::size_t w = 0; w < walls_.walls.size(); ++w)
     for (std::size_t i = 0; i < n; ++i) {
-      const double distance = walls_.walls[w].distance(p.position[i], time_);
+      const WallPoint at = walls_.walls[w].nearest(p.position[i], time_);
       const PairState& st = walls_.state[w * n + i];
-      if (distance >= p.radius[i] && !st.neck.bonded && !st.jkr.in_contact) continue;
-      e += Unit::elastic_energy(laws.wall_law(w), wall_geometry(i, walls_.walls[w], distance), st);
+      if (at.distance >= p.radius[i] && !st.neck.bonded && !st.jkr.in_contact) continue;
+      e += Unit::elastic_energy(laws.wall_law(w), wall_geometry(i, walls_.walls[w], at), st);
     }
   return e;
 }

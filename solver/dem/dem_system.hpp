@@ -147,7 +147,7 @@ class DemSystem {
                                          double dist) const;
   contact::ContactGeometry pair_geometry(std::size_t i, std::size_t j, const Vec3& d, double dist,
                                          const laws::PairMasses& pm) const;
-  contact::ContactGeometry wall_geometry(std::size_t i, const Wall& w, double distance) const;
+  contact::ContactGeometry wall_geometry(std::size_t i, const Wall& w, const WallPoint& at) const;
 
   ParticleStore particles_;
   WallSet walls_;

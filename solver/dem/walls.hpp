@@ -1,9 +1,13 @@
-// Plane walls and their per-particle contact history. A wall is an infinite plane
-// with a unit normal pointing into the domain; it may translate rigidly.
+// Walls and their per-particle contact history. A wall is an infinite plane with a unit
+// normal pointing into the domain, or the inside of a cone frustum / cylinder
+// (solver/core/frustum_surface.hpp: the exact nearest point, the normal varying from
+// particle to particle); either may translate rigidly.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "solver/core/frustum_surface.hpp"
 #include "solver/core/vec.hpp"
 #include "solver/laws/pair_state.hpp"
 
@@ -14,9 +18,19 @@ struct Wall {
   Vec3 point = Vec3::Zero();     ///< a point of the plane at t = 0 [m]
   Vec3 normal = Vec3::UnitY();   ///< unit normal into the domain
   Vec3 velocity = Vec3::Zero();  ///< rigid translation [m/s]
+  /// Set: the wall is the inside of this frustum or cylinder (point and normal unused).
+  std::optional<FrustumSurface> frustum = std::nullopt;
 
-  /// Signed distance of x from the plane at time t [m].
-  double distance(const Vec3& x, double t) const { return (x - point - velocity * t).dot(normal); }
+  /// Signed distance of x from the wall at time t [m] (> 0 on the particles' side).
+  double distance(const Vec3& x, double t) const {
+    if (frustum) return frustum->nearest(x, velocity * t).distance;
+    return (x - point - velocity * t).dot(normal);
+  }
+  /// Signed distance and the normal into the domain at the nearest point of the wall.
+  WallPoint nearest(const Vec3& x, double t) const {
+    if (frustum) return frustum->nearest(x, velocity * t);
+    return {(x - point - velocity * t).dot(normal), normal};
+  }
 };
 
 /// Walls plus the history of every particle–wall pair, indexed [wall * N + particle].

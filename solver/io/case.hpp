@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solver/core/cone_geometry.hpp"
+#include "solver/core/frustum_surface.hpp"
 #include "solver/core/vec.hpp"
 
 namespace fbvv::io {
@@ -43,15 +44,21 @@ struct Domain {
 /// material, or its own Young's modulus and Poisson ratio (Hertz–Mindlin and JKR).
 enum class WallMaterial { rigid, particles, own };
 
-/// An infinite plane wall; particles live on the side `normal` points to.
-struct PlaneWall {
+/// A wall: an infinite plane (particles live on the side `normal` points to) or, with
+/// `frustum`, the inside of a cone frustum or cylinder (the [cone] vessel's walls).
+struct WallSpec {
   std::string name;
   Vec3 point = Vec3::Zero();     ///< a point on the plane [m]
   Vec3 normal = Vec3::UnitY();   ///< unit normal into the domain
   Vec3 velocity = Vec3::Zero();  ///< rigid translation of the wall [m/s] (shaken walls)
+  std::optional<FrustumSurface> frustum =
+      std::nullopt;  ///< set: a frustum wall (point, normal unused)
   WallMaterial material = WallMaterial::rigid;
   double youngs_modulus = std::numeric_limits<double>::infinity();  ///< E_w [Pa] (own)
   double poisson_ratio = 0.3;                                       ///< nu_w (own)
+  double friction = -1;  ///< mu of this wall >= 0; < 0: contact.wall_friction (or friction)
+  std::optional<bool> cohesive =
+      std::nullopt;  ///< cohesion on this wall; unset: the law's walls_cohesive
 };
 
 struct Material {
@@ -253,7 +260,7 @@ struct Case {
   std::string source_sha256;  ///< hash of the file bytes
   SimulationSettings simulation;
   Domain domain;
-  std::vector<PlaneWall> walls;
+  std::vector<WallSpec> walls;
   Material material;
   ContactSettings contact;
   SinteringSettings sintering;

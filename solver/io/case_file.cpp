@@ -15,6 +15,7 @@
 #include "common/error.hpp"
 #include "results/results.hpp"
 #include "solver/io/case_validation.hpp"
+#include "solver/io/cone_section.hpp"
 #include "solver/io/gas_section.hpp"
 #include "solver/io/toml_reader.hpp"
 #include "solver/laws/registry.hpp"
@@ -140,7 +141,7 @@ Domain read_domain(TableReader t, int dimension) {
 
 /// The wall's material: rigid (default), "particles", or its own youngs_modulus
 /// (and poisson_ratio). The keys of the other choices are errors.
-void read_wall_material(TableReader& t, PlaneWall& w) {
+void read_wall_material(TableReader& t, WallSpec& w) {
   const std::string m = t.choice("material", {"rigid", "particles", "own"}, "rigid");
   w.material = m == "rigid"       ? WallMaterial::rigid
                : m == "particles" ? WallMaterial::particles
@@ -158,12 +159,12 @@ void read_wall_material(TableReader& t, PlaneWall& w) {
   w.poisson_ratio = t.number("poisson_ratio").value_or(w.poisson_ratio);
 }
 
-std::vector<PlaneWall> read_walls(TableReader& root, int dimension) {
-  std::vector<PlaneWall> walls;
+std::vector<WallSpec> read_walls(TableReader& root, int dimension) {
+  std::vector<WallSpec> walls;
   auto entries = root.table_array("walls");
   for (std::size_t i = 0; i < entries.size(); ++i) {
     auto& t = entries[i];
-    PlaneWall w;
+    WallSpec w;
     w.name = t.string("name").value_or(fmt::format("wall_{}", i));
     w.point = required_vec(t, "point", dimension, "a point on the plane [m]");
     w.normal = required_vec(t, "normal", dimension, "the normal pointing into the domain");
@@ -176,6 +177,14 @@ std::vector<PlaneWall> read_walls(TableReader& root, int dimension) {
     w.normal /= len;
     if (auto v = read_vec(t, "velocity", dimension)) w.velocity = *v;
     read_wall_material(t, w);
+    if (auto mu = t.number("friction")) {
+      if (!(*mu >= 0))
+        t.fail("friction", fmt::format("found {:.6g}; allowed: a friction coefficient >= 0 "
+                                       "(omit it for contact.wall_friction)",
+                                       *mu));
+      w.friction = *mu;
+    }
+    if (auto coh = t.boolean("cohesive")) w.cohesive = *coh;
     t.finish();
     walls.push_back(std::move(w));
   }
@@ -422,6 +431,12 @@ Case load(const std::string& text, const std::string& origin) {
   const int dim = c.simulation.dimension;
   c.domain = read_domain(root.required_table("domain", "the box holding the particles"), dim);
   c.walls = read_walls(root, dim);
+  if (auto cone = root.table("cone")) {
+    c.cone = read_cone(*cone);
+    // The vessel's walls follow the case's own; an open column top is an outlet.
+    for (auto& w : vessel_walls(c.cone)) c.walls.push_back(std::move(w));
+    if (!c.cone.lid) c.domain.outlets[3] = true;
+  }
   c.contact = read_contact(root.required_table("contact", "the contact law and its constants"));
   c.material =
       read_material(root.required_table("material", "the particle material"), c.contact.model);

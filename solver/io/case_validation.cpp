@@ -14,6 +14,7 @@
 #include "solver/core/constants.hpp"
 #include "solver/io/case_checker.hpp"
 #include "solver/io/case_file.hpp"
+#include "solver/io/cone_section.hpp"
 #include "solver/io/contact_time_scale.hpp"
 #include "solver/io/overlap_check.hpp"
 #include "solver/io/resource_estimate.hpp"
@@ -111,8 +112,7 @@ void check_domain(const Case& c, const Checker& ck) {
 
 /// A wall name labels output columns (wall-force series): the characters of a case
 /// name. A wall of finite stiffness needs a law built from moduli (Hertz–Mindlin, JKR).
-void check_wall_name_and_material(const Case& c, const PlaneWall& w, const std::string& p,
-                                  const Checker& ck) {
+void check_wall_name_and_material(const WallSpec& w, const std::string& p, const Checker& ck) {
   const bool ok_chars = std::all_of(w.name.begin(), w.name.end(), [](char ch) {
     return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
   });
@@ -139,8 +139,21 @@ void check_walls(const Case& c, const Checker& ck) {
       ck.fail(p + ".name", fmt::format("\"{}\" is used by an earlier wall; wall names must be "
                                        "unique (they label wall-force output)",
                                        w.name));
-    ck.finite_vec(w.point, p + ".point");
     ck.finite_vec(w.velocity, p + ".velocity");
+    ck.require(!std::isnan(w.friction), p + ".friction", "allowed: a friction coefficient >= 0");
+    if (w.frustum) {  // the [cone] vessel's walls (check_cone checks its keys)
+      const FrustumSurface& f = *w.frustum;
+      ck.finite_vec(f.base, p + ".frustum.base");
+      ck.require(std::abs(f.axis.norm() - 1.0) <= 1e-9, p + ".frustum.axis",
+                 "must be a unit vector");
+      ck.positive(f.radius, p + ".frustum.radius", "the frustum's base radius [m]");
+      ck.positive(f.length, p + ".frustum.length", "the frustum's axial length [m]");
+      ck.require(std::isfinite(f.tan_half_angle) && f.tan_half_angle >= 0,
+                 p + ".frustum.tan_half_angle", "allowed: tan(theta) >= 0 (0: a cylinder)");
+      check_wall_name_and_material(w, p, ck);
+      continue;
+    }
+    ck.finite_vec(w.point, p + ".point");
     ck.finite_vec(w.normal, p + ".normal");
     const double len = w.normal.norm();
     ck.require(len > 0, p + ".normal",
@@ -153,7 +166,7 @@ void check_walls(const Case& c, const Checker& ck) {
     ck.planar(w.point, p + ".point", "the wall point");
     ck.planar(w.normal, p + ".normal", "the wall normal");
     ck.planar(w.velocity, p + ".velocity", "the wall velocity");
-    check_wall_name_and_material(c, w, p, ck);
+    check_wall_name_and_material(w, p, ck);
   }
 }
 
@@ -277,12 +290,11 @@ void check_explicit_particles(const Case& c, const Checker& ck) {
     }
     for (std::size_t w = 0; w < c.walls.size(); ++w) {
       const auto& wall = c.walls[w];
-      const double dist = (p.position - wall.point).dot(wall.normal);
+      const double dist = wall_distance(wall, p.position);
       if (dist < p.radius - tol)
         ck.fail(key + ".position",
                 fmt::format("the particle (centre {}, radius {} m) is {} wall {} \"{}\": its "
-                            "distance from the plane along the normal is {} m; allowed: >= the "
-                            "radius",
+                            "distance from the wall is {} m; allowed: >= the radius",
                             vec(p.position), num(p.radius), dist < 0 ? "behind" : "overlapping", w,
                             wall.name, num(dist)),
                 {fmt::format("walls[{}]", w)});
@@ -416,8 +428,10 @@ void check_random_insertion(const Case& c, const Checker& ck) {
   // Every corner of the region on the inner side of every wall: spheres placed inside
   // the box then never cross a wall.
   const double diag = (r.region_max - r.region_min).head(dim).norm();
+  // (A curved wall cannot hold a box: the insertion keeps only spheres inside it.)
   for (std::size_t w = 0; w < c.walls.size(); ++w) {
     const auto& wall = c.walls[w];
+    if (wall.frustum) continue;
     for (int corner = 0; corner < (1 << dim); ++corner) {
       Vec3 x = r.region_min;
       for (int k = 0; k < dim; ++k)
@@ -511,6 +525,7 @@ void validate_case_fields(const Case& c, const SourceMap* sources) {
   check_name(c, ck);
   check_simulation(c, ck);
   check_domain(c, ck);
+  check_cone(c, ck);  // first: the vessel's walls are built from its keys
   check_walls(c, ck);
   check_material(c, ck);
   check_contact(c, ck);

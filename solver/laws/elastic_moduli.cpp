@@ -26,7 +26,7 @@ EffectiveModuli rigid_wall_moduli(const io::Case& c) {
   return combine(m.youngs_modulus, m.poisson_ratio, INFINITY, 0);
 }
 
-EffectiveModuli wall_moduli(const io::Case& c, const io::PlaneWall& w) {
+EffectiveModuli wall_moduli(const io::Case& c, const io::WallSpec& w) {
   const auto& m = c.material;
   switch (w.material) {
     case io::WallMaterial::particles:
@@ -37,12 +37,6 @@ EffectiveModuli wall_moduli(const io::Case& c, const io::PlaneWall& w) {
       break;
   }
   return rigid_wall_moduli(c);
-}
-
-bool has_deformable_wall(const io::Case& c) {
-  for (const auto& w : c.walls)
-    if (w.material != io::WallMaterial::rigid) return true;
-  return false;
 }
 
 }  // namespace fbvv::laws

@@ -6,7 +6,7 @@
 
 namespace fbvv::io {
 struct Case;
-struct PlaneWall;
+struct WallSpec;
 }  // namespace fbvv::io
 
 namespace fbvv::laws {
@@ -21,8 +21,6 @@ EffectiveModuli particle_pair_moduli(const io::Case& c);
 /// A particle on a rigid wall (only the particle deforms).
 EffectiveModuli rigid_wall_moduli(const io::Case& c);
 /// A particle on wall w (its material: rigid, the particles', or its own).
-EffectiveModuli wall_moduli(const io::Case& c, const io::PlaneWall& w);
-/// True when some wall is not rigid (the laws then carry one wall law per wall).
-bool has_deformable_wall(const io::Case& c);
+EffectiveModuli wall_moduli(const io::Case& c, const io::WallSpec& w);
 
 }  // namespace fbvv::laws

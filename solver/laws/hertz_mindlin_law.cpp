@@ -12,6 +12,7 @@
 #include "solver/io/contact_time_scale.hpp"
 #include "solver/io/toml_reader.hpp"
 #include "solver/laws/elastic_moduli.hpp"
+#include "solver/laws/wall_settings.hpp"
 
 namespace fbvv::laws {
 
@@ -79,11 +80,11 @@ LawPair<HertzMindlinLaw::Model> HertzMindlinLaw::build(const io::Case& c) {
     p.friction = mu;
     return p;
   };
-  const double wall_mu = cs.wall_friction >= 0 ? cs.wall_friction : cs.friction;
   LawPair<Model> laws{Model(params(particle_pair_moduli(c), cs.friction)),
-                      Model(params(rigid_wall_moduli(c), wall_mu))};
-  if (has_deformable_wall(c))  // per-wall laws: the wall's moduli as a second body
-    for (const auto& w : c.walls) laws.walls.emplace_back(params(wall_moduli(c, w), wall_mu));
+                      Model(params(rigid_wall_moduli(c), default_wall_friction(c)))};
+  if (has_wall_of_its_own(c))  // per-wall laws: the wall's moduli as a second body
+    for (const auto& w : c.walls)
+      laws.walls.emplace_back(params(wall_moduli(c, w), wall_friction(c, w)));
   return laws;
 }
 

@@ -7,6 +7,7 @@
 #include "common/error.hpp"
 #include "solver/io/case.hpp"
 #include "solver/laws/cohesion_inputs.hpp"
+#include "solver/laws/wall_settings.hpp"
 
 namespace fbvv::laws {
 
@@ -18,10 +19,14 @@ bool HertzMindlinVdwLaw::selected_by(const io::Case& c) {
 LawPair<HertzMindlinVdwLaw::Model> HertzMindlinVdwLaw::build(const io::Case& c) {
   const LawPair<contact::HertzMindlin> hm = HertzMindlinLaw::build(c);
   const contact::VanDerWaalsParams vdw = *van_der_waals_params(c);
-  const std::optional<contact::VanDerWaals> on_walls =
-      vdw.wall_cohesion ? std::optional(contact::VanDerWaals(vdw)) : std::nullopt;
-  LawPair<Model> laws{Model{hm.particle, contact::VanDerWaals(vdw)}, Model{hm.wall, on_walls}};
-  for (const auto& w : hm.walls) laws.walls.push_back(Model{w, on_walls});
+  auto cohesion = [&](bool on) {
+    return on ? std::optional(contact::VanDerWaals(vdw)) : std::nullopt;
+  };
+  LawPair<Model> laws{Model{hm.particle, contact::VanDerWaals(vdw)},
+                      Model{hm.wall, cohesion(vdw.wall_cohesion)}};
+  for (std::size_t w = 0; w < hm.walls.size(); ++w)  // one per wall, or none
+    laws.walls.push_back(
+        Model{hm.walls[w], cohesion(wall_cohesive(c.walls[w], vdw.wall_cohesion))});
   return laws;
 }
 

@@ -14,6 +14,7 @@
 #include "solver/io/toml_reader.hpp"
 #include "solver/laws/elastic_moduli.hpp"
 #include "solver/laws/hertz_mindlin_law.hpp"
+#include "solver/laws/wall_settings.hpp"
 
 namespace fbvv::laws {
 namespace {
@@ -98,12 +99,13 @@ LawPair<JkrLaw::Model> JkrLaw::build(const io::Case& c) {
     p.friction = mu;
     return p;
   };
-  const double wall_mu = cs.wall_friction >= 0 ? cs.wall_friction : cs.friction;
-  LawPair<Model> laws{Model(params(particle_pair_moduli(c), cs.friction, true)),
-                      Model(params(rigid_wall_moduli(c), wall_mu, cs.walls_cohesive))};
-  if (has_deformable_wall(c))
+  LawPair<Model> laws{
+      Model(params(particle_pair_moduli(c), cs.friction, true)),
+      Model(params(rigid_wall_moduli(c), default_wall_friction(c), cs.walls_cohesive))};
+  if (has_wall_of_its_own(c))
     for (const auto& w : c.walls)
-      laws.walls.emplace_back(params(wall_moduli(c, w), wall_mu, cs.walls_cohesive));
+      laws.walls.emplace_back(
+          params(wall_moduli(c, w), wall_friction(c, w), wall_cohesive(w, cs.walls_cohesive)));
   return laws;
 }
 

@@ -35,6 +35,7 @@
 
 namespace fbvv::io {
 struct Case;
+struct WallSpec;
 struct ContactSettings;
 struct Collision;
 struct ContactTimeScale;

@@ -14,6 +14,7 @@
 #include "solver/io/case_checker.hpp"
 #include "solver/io/contact_time_scale.hpp"
 #include "solver/io/toml_reader.hpp"
+#include "solver/laws/wall_settings.hpp"
 
 namespace fbvv::laws {
 
@@ -96,12 +97,22 @@ contact::LinearSpringDashpotParams LinearSpringDashpotLaw::particle_params(const
 
 contact::LinearSpringDashpotParams LinearSpringDashpotLaw::wall_params(const io::Case& c) {
   contact::LinearSpringDashpotParams p = particle_params(c);
-  p.friction = c.contact.wall_friction >= 0 ? c.contact.wall_friction : c.contact.friction;
+  p.friction = default_wall_friction(c);
+  return p;
+}
+
+contact::LinearSpringDashpotParams LinearSpringDashpotLaw::wall_params(const io::Case& c,
+                                                                       const io::WallSpec& w) {
+  contact::LinearSpringDashpotParams p = wall_params(c);
+  p.friction = wall_friction(c, w);
   return p;
 }
 
 LawPair<LinearSpringDashpotLaw::Model> LinearSpringDashpotLaw::build(const io::Case& c) {
-  return {Model(particle_params(c)), Model(wall_params(c))};
+  LawPair<Model> laws{Model(particle_params(c)), Model(wall_params(c))};
+  if (has_wall_of_its_own(c))
+    for (const auto& w : c.walls) laws.walls.emplace_back(wall_params(c, w));
+  return laws;
 }
 
 void LinearSpringDashpotLaw::liggghts_variables(const io::Case& c, double particle_mass,

@@ -60,6 +60,8 @@ struct LinearSpringDashpotLaw {
   /// The particle and wall parameters of a case (shared with the sintering unit).
   static contact::LinearSpringDashpotParams particle_params(const io::Case& c);
   static contact::LinearSpringDashpotParams wall_params(const io::Case& c);
+  /// Of wall w (its own friction).
+  static contact::LinearSpringDashpotParams wall_params(const io::Case& c, const io::WallSpec& w);
 };
 
 }  // namespace fbvv::laws

@@ -7,6 +7,7 @@
 
 #include "solver/io/case.hpp"
 #include "solver/laws/cohesion_inputs.hpp"
+#include "solver/laws/wall_settings.hpp"
 
 namespace fbvv::laws {
 namespace {
@@ -63,9 +64,17 @@ bool SinteringLaw::selected_by(const io::Case& c) {
 LawPair<SinteringLaw::Model> SinteringLaw::build(const io::Case& c) {
   const contact::SolidBridgeParams b = make_bridge_params(c);
   const auto vdw = van_der_waals_params(c);
-  return {
+  LawPair<Model> laws{
       Model(b, LinearSpringDashpotLaw::particle_params(c), contact::BridgePartner::particle, vdw),
       Model(b, LinearSpringDashpotLaw::wall_params(c), contact::BridgePartner::wall, vdw)};
+  if (has_wall_of_its_own(c))
+    for (const auto& w : c.walls) {
+      auto on_wall = vdw;
+      if (on_wall) on_wall->wall_cohesion = wall_cohesive(w, on_wall->wall_cohesion);
+      laws.walls.emplace_back(b, LinearSpringDashpotLaw::wall_params(c, w),
+                              contact::BridgePartner::wall, on_wall);
+    }
+  return laws;
 }
 
 }  // namespace fbvv::laws

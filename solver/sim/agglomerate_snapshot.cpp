@@ -122,7 +122,8 @@ void sample_contacts(const dem::DemSystem& sys, const dem::LawPair<Law>& laws,
     const dem::Wall& wall = walls.walls[w];
     for (std::size_t i = 0; i < n; ++i) {
       const dem::PairState& st = walls.state[w * n + i];
-      const double distance = wall.distance(p.position[i], sys.time());
+      const WallPoint at = wall.nearest(p.position[i], sys.time());
+      const double distance = at.distance;
       SnapshotContact c;
       c.i = i;
       c.j = w;
@@ -134,7 +135,7 @@ void sample_contacts(const dem::DemSystem& sys, const dem::LawPair<Law>& laws,
       if constexpr (kSintering) {
         if (c.has_neck) {
           ContactGeometry g;
-          g.normal = -wall.normal;
+          g.normal = -at.normal;
           g.overlap = c.overlap;
           const laws::PairMasses pm = laws::wall_masses(p.radius[i], p.mass[i]);
           g.reduced_mass = pm.reduced_mass;

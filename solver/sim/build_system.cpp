@@ -32,7 +32,7 @@ dem::DemSystem build_dem_system(const io::Case& c) {
 
   std::vector<dem::Wall> walls;
   for (const auto& w : c.walls)
-    walls.push_back({w.name, w.point, w.normal.normalized(), w.velocity});
+    walls.push_back({w.name, w.point, w.normal.normalized(), w.velocity, w.frustum});
   return dem::DemSystem(std::move(store), std::move(walls), laws::make_contact_laws(c), s);
 }
 

@@ -9,11 +9,24 @@ namespace fbvv::sim {
 
 WallForceTotals wall_force_totals(const dem::DemSystem& sys, std::size_t w, const Vec3& up) {
   const Vec3& on_particles = sys.wall_load(w);  // the wall's force on the particles
-  const Vec3& n = sys.walls().walls[w].normal;
+  const dem::Wall& wall = sys.walls().walls[w];
   WallForceTotals t;
+  t.vertical = on_particles.dot(up);
+  if (wall.frustum) {
+    // A curved wall has no one normal: the sums of the contacts' normal forces and of
+    // their tangential force magnitudes (|n x F_t|).
+    const std::size_t n = sys.particles().size();
+    for (const std::uint32_t i : sys.wall_candidates(w)) {
+      if (i >= n) continue;
+      const dem::PairForce& f = sys.wall_force(w, i);
+      t.normal += f.normal_force;
+      t.tangential += f.n_cross_ft.norm();
+    }
+    return t;
+  }
+  const Vec3& n = wall.normal;
   t.normal = on_particles.dot(n);
   t.tangential = (on_particles - t.normal * n).norm();
-  t.vertical = on_particles.dot(up);
   return t;
 }
 

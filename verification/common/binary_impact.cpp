@@ -47,8 +47,9 @@ ImpactMeasurement run_binary_impact(const io::Case& c, double max_time) {
     s.t = sys.time();
     if (with_wall) {
       const auto& w = sys.walls().walls[0];
-      s.overlap = p.radius[0] - w.distance(p.position[0], s.t);
-      s.overlap_rate = -(p.velocity[0] - w.velocity).dot(w.normal);
+      const WallPoint at = w.nearest(p.position[0], s.t);
+      s.overlap = p.radius[0] - at.distance;
+      s.overlap_rate = -(p.velocity[0] - w.velocity).dot(at.normal);
       s.normal_force = sys.wall_force(0, 0).normal_force;
     } else {
       const Vec3 d = sys.settings().box.separation(p.position[0], p.position[1]);

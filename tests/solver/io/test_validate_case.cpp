@@ -71,7 +71,7 @@ TEST(ValidateCase, SentinelsMeanTheDefaults) {
 
 TEST(ValidateCase, WallNormalsMustBeUnitVectors) {
   Case c = head_on_pair();
-  PlaneWall w;
+  WallSpec w;
   w.name = "floor";
   w.point = Vec3(0, -1e-3, 0);
   w.normal = Vec3(0, 2, 0);
