@@ -495,6 +495,15 @@ void cone_angles(results::CaseResult& res) {
       s.rows[k].push_back(u.by_drag_force);
       if (k == 0) first[0] = u.by_pressure_drop, first[1] = u.by_drag_force;
       if (k == 3) last[0] = u.by_pressure_drop, last[1] = u.by_drag_force;
+      if (k == 3) {
+        const analysis::FixedBedForces f = bed.forces(u.by_pressure_drop, kH0[k]);
+        res.metrics.push_back(
+            info("angle" + std::to_string(static_cast<int>(angle)) + "_wall_share_h48",
+                 -f.wall_pressure_force / f.drag_force, "1",
+                 "-F_wall,z / F_drag at u_ms (Delta P A_in = W'), h0 = 4.8 cm, xi = 0.25: the part "
+                 "of the lift on the bed that Delta P A_in does not show (the gas pushes the wall "
+                 "down)"));
+      }
     }
     const std::string a = std::to_string(static_cast<int>(angle));
     res.metrics.push_back(info("angle" + a + "_ums_ratio_dp", last[0] / first[0], "1",
