@@ -2,10 +2,11 @@
 // integrals by composite Gauss-Legendre quadrature, u_ms by bracketed bisection.
 #include "solver/analysis/cone_fixed_bed.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "common/error.hpp"
@@ -95,7 +96,7 @@ void validate(const ConeFixedBedInputs& in) {
     bad("voidage.height and voidage.voidage must be non-empty and of equal length (got " +
         std::to_string(v.height.size()) + " and " + std::to_string(v.voidage.size()) + ")");
   for (std::size_t i = 0; i < v.height.size(); ++i) {
-    const std::string at = "[" + std::to_string(i) + "]";
+    const std::string at = fmt::format("[{}]", i);
     if (!(v.height[i] >= 0) || !std::isfinite(v.height[i]))
       bad("voidage.height" + at + " must be finite and >= 0 [m]");
     if (i > 0 && !(v.height[i] > v.height[i - 1]))

@@ -194,7 +194,11 @@ TEST(ConeFixedBed, SwitchedBranchIsDenseBelowTheSwitchOnly) {
     // (150/18)(1 - eps) eps^1.65 / phi = 0.47).
     cyl.branch = FixedBedDrag::dense;
     const double ratio = ConeFixedBed(cyl).pressure_drop(u, 0.024) / (g * 0.024);
-    if (eps > 0.9) EXPECT_LT(ratio, 0.6);
+    if (eps > 0.9) {
+      EXPECT_LT(ratio, 0.6);
+    } else {
+      EXPECT_NEAR(ratio, 1.0, 0.005);
+    }
   }
   // A profile crossing the switch: still monotone in U, identity to round-off.
   sw.voidage = {{0.0, 0.048}, {0.75, 0.88}};
