@@ -51,14 +51,19 @@ struct WallSpec {
   Vec3 point = Vec3::Zero();     ///< a point on the plane [m]
   Vec3 normal = Vec3::UnitY();   ///< unit normal into the domain
   Vec3 velocity = Vec3::Zero();  ///< rigid translation of the wall [m/s] (shaken walls)
-  std::optional<FrustumSurface> frustum =
-      std::nullopt;  ///< set: a frustum wall (point, normal unused)
+  /// Set: the inside of a frustum or cylinder (point and normal then unused).
+  std::optional<FrustumSurface> frustum = std::nullopt;
   WallMaterial material = WallMaterial::rigid;
   double youngs_modulus = std::numeric_limits<double>::infinity();  ///< E_w [Pa] (own)
   double poisson_ratio = 0.3;                                       ///< nu_w (own)
   double friction = -1;  ///< mu of this wall >= 0; < 0: contact.wall_friction (or friction)
-  std::optional<bool> cohesive =
-      std::nullopt;  ///< cohesion on this wall; unset: the law's walls_cohesive
+  /// Cohesion on this wall's contacts; unset: the law's walls_cohesive.
+  std::optional<bool> cohesive = std::nullopt;
+
+  /// Signed distance of x from the wall at t = 0 [m] (> 0 on the particles' side).
+  double distance(const Vec3& x) const {
+    return frustum ? frustum->nearest(x).distance : (x - point).dot(normal);
+  }
 };
 
 struct Material {

@@ -290,7 +290,7 @@ void check_explicit_particles(const Case& c, const Checker& ck) {
     }
     for (std::size_t w = 0; w < c.walls.size(); ++w) {
       const auto& wall = c.walls[w];
-      const double dist = wall_distance(wall, p.position);
+      const double dist = wall.distance(p.position);
       if (dist < p.radius - tol)
         ck.fail(key + ".position",
                 fmt::format("the particle (centre {}, radius {} m) is {} wall {} \"{}\": its "

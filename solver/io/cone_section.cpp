@@ -128,9 +128,4 @@ void check_cone(const Case& c, const Checker& ck) {
   }
 }
 
-double wall_distance(const WallSpec& w, const Vec3& x) {
-  if (w.frustum) return w.frustum->nearest(x).distance;
-  return (x - w.point).dot(w.normal);
-}
-
 }  // namespace fbvv::io

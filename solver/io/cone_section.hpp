@@ -27,7 +27,4 @@ std::vector<WallSpec> vessel_walls(const ConeVessel& v);
 /// height, sector angle, the domain box holding the vessel).
 void check_cone(const Case& c, const Checker& ck);
 
-/// Signed distance of x from a wall [m] (> 0 on the particles' side).
-double wall_distance(const WallSpec& w, const Vec3& x);
-
 }  // namespace fbvv::io

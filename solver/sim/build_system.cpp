@@ -28,7 +28,7 @@ dem::DemSystem build_dem_system(const io::Case& c) {
               ps.fixed);
   if (c.particles.random)
     insert_random_particles(*c.particles.random, c.simulation.dimension, c.material.density,
-                            c.simulation.seed, s.box, store);
+                            c.simulation.seed, s.box, store, c.walls);
 
   std::vector<dem::Wall> walls;
   for (const auto& w : c.walls)

@@ -120,7 +120,12 @@ double largest_diameter(const io::RandomInsertion& s) {
 
 void insert_random_particles(const io::RandomInsertion& s, int dimension, double density,
                              std::uint64_t seed, const dem::PeriodicBox& box,
-                             dem::ParticleStore& store) {
+                             dem::ParticleStore& store, const std::vector<io::WallSpec>& walls) {
+  auto inside_walls = [&walls](const Vec3& x, double r) {
+    for (const auto& w : walls)
+      if (w.distance(x) < r) return false;
+    return true;
+  };
   Random rng(seed);
   double d_max = largest_diameter(s);
   for (double r : store.radius) d_max = std::max(d_max, 2 * r);
@@ -139,7 +144,7 @@ void insert_random_particles(const io::RandomInsertion& s, int dimension, double
         x[k] = (k == 2 && dimension == 2) ? 0.5 * (s.region_min[k] + s.region_max[k])
                                           : rng.uniform(lo, std::max(lo, hi));
       }
-      if (grid.overlaps(x, r)) continue;
+      if (!inside_walls(x, r) || grid.overlaps(x, r)) continue;
       Vec3 v = s.velocity;
       for (int k = 0; k < dimension; ++k) v[k] += s.velocity_spread * rng.uniform(-1.0, 1.0);
       store.add(x, v, Vec3::Zero(), r, density, false);

@@ -14,10 +14,13 @@ namespace fbvv::sim {
 double draw_diameter(const io::RandomInsertion& spec, Random& rng);
 
 /// Appends spec.count particles to `store` (which may already hold explicit ones),
-/// never overlapping each other or existing particles. Throws InputError naming
-/// `particles.random.count` when a particle cannot be placed in max_attempts tries.
+/// never overlapping each other, existing particles or `walls` (a sphere is kept only
+/// where it lies wholly inside every wall: a cone's frustum walls cut the box region).
+/// Throws InputError naming `particles.random.count` when a particle cannot be placed in
+/// max_attempts tries.
 void insert_random_particles(const io::RandomInsertion& spec, int dimension, double density,
                              std::uint64_t seed, const dem::PeriodicBox& box,
-                             dem::ParticleStore& store);
+                             dem::ParticleStore& store,
+                             const std::vector<io::WallSpec>& walls = {});
 
 }  // namespace fbvv::sim
