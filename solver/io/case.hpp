@@ -129,9 +129,11 @@ enum class CohesionModel { none, van_der_waals };
 /// (the sintering unit) or "hertz_mindlin" (the Hertz-Mindlin + vdW unit).
 struct CohesionSettings {
   CohesionModel model = CohesionModel::none;
-  double hamaker_constant = -1;    ///< H [J] >= 0; < 0: derived from bond_number
-  double bond_number = -1;         ///< Bo_g >= 0 (instead of hamaker_constant)
-  double reference_diameter = 0;   ///< d_ref [m] > 0 of the Bond number
+  double hamaker_constant = -1;  ///< H [J] >= 0; < 0: derived from bond_number
+  double bond_number = -1;       ///< Bo_g >= 0 (instead of hamaker_constant)
+  /// d_ref [m] > 0 of the Bond number; a case file without the key gets the Sauter mean
+  /// of a weight-fraction insertion (0 until then: absent).
+  double reference_diameter = 0;
   double min_separation = 0.5e-9;  ///< h_min [m] > 0
   double max_separation = 15e-6;   ///< h_max [m] > h_min, finite
   bool walls_cohesive = false;     ///< particle–wall vdW on
@@ -145,7 +147,9 @@ struct ParticleSpec {
   bool fixed = false;  ///< held in place (packed beds)
 };
 
-enum class SizeDistribution { constant, uniform, gaussian, discrete };
+/// discrete: class fractions by number; weight_fractions: by mass (the sieve analysis of
+/// S2 Fig. 3), drawn with number fractions n_i ~ w_i / d_i^3.
+enum class SizeDistribution { constant, uniform, gaussian, discrete, weight_fractions };
 
 /// Random insertion: `count` non-overlapping spheres placed in a region with a
 /// seeded RNG (deterministic for a given seed).
@@ -156,8 +160,9 @@ struct RandomInsertion {
   double diameter_std = 0;  ///< gaussian standard deviation [m]
   double diameter_min = 0;  ///< uniform / gaussian truncation [m]
   double diameter_max = 0;
-  std::vector<double> class_diameters;  ///< discrete: class diameters [m]
-  std::vector<double> class_fractions;  ///< discrete: number fractions, sum 1
+  std::vector<double> class_diameters;         ///< discrete, weight_fractions: class diameters [m]
+  std::vector<double> class_fractions;         ///< discrete: number fractions, sum 1
+  std::vector<double> class_weight_fractions;  ///< weight_fractions: mass fractions, sum 1
   Vec3 region_min = Vec3::Zero();
   Vec3 region_max = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();     ///< mean initial velocity [m/s]

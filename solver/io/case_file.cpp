@@ -16,6 +16,7 @@
 #include "results/results.hpp"
 #include "solver/io/case_validation.hpp"
 #include "solver/io/gas_section.hpp"
+#include "solver/io/size_distribution.hpp"
 #include "solver/io/toml_reader.hpp"
 #include "solver/laws/registry.hpp"
 #include "toml_input/hardened_toml.hpp"
@@ -235,7 +236,8 @@ ParticleSpec read_particle(TableReader& t, int dimension) {
   return p;
 }
 
-const std::vector<std::string> kDistributions = {"constant", "uniform", "gaussian", "discrete"};
+const std::vector<std::string> kDistributions = {"constant", "uniform", "gaussian", "discrete",
+                                                 "weight_fractions"};
 
 RandomInsertion read_random(TableReader t, const Domain& domain, int dimension) {
   RandomInsertion r;
@@ -246,7 +248,8 @@ RandomInsertion read_random(TableReader t, const Domain& domain, int dimension) 
   r.distribution = dist == "constant"   ? SizeDistribution::constant
                    : dist == "uniform"  ? SizeDistribution::uniform
                    : dist == "gaussian" ? SizeDistribution::gaussian
-                                        : SizeDistribution::discrete;
+                   : dist == "discrete" ? SizeDistribution::discrete
+                                        : SizeDistribution::weight_fractions;
   const std::string not_used = fmt::format("distribution = \"{}\" does not use it", dist);
   auto forbid_all = [&](std::initializer_list<const char*> keys) {
     for (const char* k : keys) t.forbid(k, not_used);
@@ -254,13 +257,14 @@ RandomInsertion read_random(TableReader t, const Domain& domain, int dimension) 
   switch (r.distribution) {
     case SizeDistribution::constant:
       r.diameter = t.required_number("diameter", "the particle diameter [m]");
-      forbid_all(
-          {"diameter_std", "diameter_min", "diameter_max", "class_diameters", "class_fractions"});
+      forbid_all({"diameter_std", "diameter_min", "diameter_max", "class_diameters",
+                  "class_fractions", "class_weight_fractions"});
       break;
     case SizeDistribution::uniform:
       r.diameter_min = t.required_number("diameter_min", "the smallest diameter [m]");
       r.diameter_max = t.required_number("diameter_max", "the largest diameter [m]");
-      forbid_all({"diameter", "diameter_std", "class_diameters", "class_fractions"});
+      forbid_all({"diameter", "diameter_std", "class_diameters", "class_fractions",
+                  "class_weight_fractions"});
       break;
     case SizeDistribution::gaussian: {
       r.diameter = t.required_number("diameter", "the mean diameter [m]");
@@ -274,17 +278,23 @@ RandomInsertion read_random(TableReader t, const Domain& domain, int dimension) 
                   fmt::format("the default truncation diameter - 3 diameter_std = {:.6g} m is not "
                               "positive: give diameter_min > 0 [m]",
                               r.diameter_min));
-      forbid_all({"class_diameters", "class_fractions"});
+      forbid_all({"class_diameters", "class_fractions", "class_weight_fractions"});
       break;
     }
-    case SizeDistribution::discrete: {
+    case SizeDistribution::discrete:
+    case SizeDistribution::weight_fractions: {
+      const bool by_weight = r.distribution == SizeDistribution::weight_fractions;
+      const char* fractions_key = by_weight ? "class_weight_fractions" : "class_fractions";
       const auto d = t.number_array("class_diameters");
       if (!d) t.missing("class_diameters", "the diameter of each size class [m]");
-      const auto f = t.number_array("class_fractions");
-      if (!f) t.missing("class_fractions", "the number fraction of each size class (sum 1)");
+      const auto f = t.number_array(fractions_key);
+      if (!f)
+        t.missing(fractions_key, by_weight ? "the mass (weight) fraction of each size class (sum 1)"
+                                           : "the number fraction of each size class (sum 1)");
       r.class_diameters = *d;
-      r.class_fractions = *f;
-      forbid_all({"diameter", "diameter_std", "diameter_min", "diameter_max"});
+      (by_weight ? r.class_weight_fractions : r.class_fractions) = *f;
+      forbid_all({"diameter", "diameter_std", "diameter_min", "diameter_max",
+                  by_weight ? "class_fractions" : "class_weight_fractions"});
       break;
     }
   }
@@ -386,14 +396,33 @@ CohesionSettings read_cohesion(TableReader t) {
     t.forbid("reference_diameter", "it belongs to bond_number");
   } else {
     c.bond_number = *bo;
-    c.reference_diameter = t.required_number("reference_diameter",
-                                             "the diameter d_ref [m] of the granular Bond number");
+    // Absent: the Sauter mean of a weight-fraction insertion, set once [particles] is
+    // read (default_bond_reference_diameter); otherwise the key is required.
+    if (const auto d = t.number("reference_diameter")) {
+      if (!(*d > 0))
+        t.fail("reference_diameter",
+               fmt::format("found {:.6g}; allowed: the diameter d_ref > 0 [m] of the granular "
+                           "Bond number",
+                           *d));
+      c.reference_diameter = *d;
+    }
   }
   c.min_separation = t.number("h_min").value_or(c.min_separation);
   c.max_separation = t.number("h_max").value_or(c.max_separation);
   c.walls_cohesive = t.boolean("walls_cohesive").value_or(false);
   t.finish();
   return c;
+}
+
+/// cohesion.reference_diameter absent with bond_number: the Sauter mean d32 of a
+/// weight-fraction insertion (S2 defines Bo_g for the Sauter-mean particle). Without
+/// such an insertion the validation reports the key as required.
+void default_bond_reference_diameter(Case& c) {
+  auto& h = c.cohesion;
+  const auto& r = c.particles.random;
+  if (h.model == CohesionModel::none || h.bond_number < 0 || h.reference_diameter > 0) return;
+  if (r && r->distribution == SizeDistribution::weight_fractions)
+    h.reference_diameter = sauter_mean_diameter(*r);
 }
 
 OutputSettings read_output(TableReader t) {
@@ -430,6 +459,7 @@ Case load(const std::string& text, const std::string& origin) {
   c.particles = read_particles(
       root.required_table("particles", "[[particles.list]] entries and/or [particles.random]"),
       c.domain, dim);
+  default_bond_reference_diameter(c);
   if (auto out = root.table("output")) c.output = read_output(*out);
   if (auto gas = root.table("gas")) c.gas = read_gas(*gas, c);
   root.finish();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <vector>
 
 #include "common/error.hpp"
 #include "results/bounded_file_read.hpp"
@@ -227,6 +228,10 @@ void check_cohesion(const Case& c, const Checker& ck) {
   if (h.bond_number >= 0 || h.hamaker_constant < 0) {
     ck.require(std::isfinite(h.bond_number) && h.bond_number >= 0, "cohesion.bond_number",
                fmt::format("found {}; allowed: Bo_g >= 0", num(h.bond_number)));
+    ck.require(h.reference_diameter != 0, "cohesion.reference_diameter",
+               "required value is missing: the diameter d_ref [m] of the granular Bond number "
+               "(required with bond_number unless particles.random is a distribution = "
+               "\"weight_fractions\", whose Sauter mean is then the default)");
     ck.positive(h.reference_diameter, "cohesion.reference_diameter",
                 "the Bond-number reference diameter [m]");
     ck.require(c.simulation.gravity.norm() > 0, "cohesion.bond_number",
@@ -368,6 +373,39 @@ void check_distribution(const RandomInsertion& r, const Checker& ck) {
       }
       ck.require(std::abs(sum - 1.0) <= 1e-6, p + "class_fractions",
                  fmt::format("the number fractions sum to {:.9g}; allowed: 1 (within 1e-6)", sum));
+      break;
+    }
+    case SizeDistribution::weight_fractions: {
+      const std::string wf = p + "class_weight_fractions";
+      ck.require(!r.class_diameters.empty(), p + "class_diameters",
+                 "needs at least one class diameter");
+      ck.require(r.class_weight_fractions.size() == r.class_diameters.size(), wf,
+                 fmt::format("has {} entries but class_diameters has {}; give one mass fraction "
+                             "per class",
+                             r.class_weight_fractions.size(), r.class_diameters.size()));
+      double sum = 0;
+      for (std::size_t i = 0; i < r.class_diameters.size(); ++i) {
+        ck.particle_size(r.class_diameters[i], fmt::format("{}class_diameters[{}]", p, i),
+                         "a class diameter [m]");
+        ck.require(std::isfinite(r.class_weight_fractions[i]) && r.class_weight_fractions[i] >= 0,
+                   fmt::format("{}[{}]", wf, i),
+                   fmt::format("found {}; allowed: a mass fraction in [0, 1]",
+                               num(r.class_weight_fractions[i])));
+        sum += r.class_weight_fractions[i];
+      }
+      std::vector<std::size_t> order(r.class_diameters.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return r.class_diameters[a] < r.class_diameters[b];
+      });
+      for (std::size_t k = 1; k < order.size(); ++k)
+        if (r.class_diameters[order[k]] == r.class_diameters[order[k - 1]])
+          ck.fail(fmt::format("{}class_diameters[{}]", p, std::max(order[k], order[k - 1])),
+                  fmt::format("repeats class_diameters[{}] = {} m; allowed: distinct class "
+                              "diameters (merge the two classes' mass fractions)",
+                              std::min(order[k], order[k - 1]), num(r.class_diameters[order[k]])));
+      ck.require(std::abs(sum - 1.0) <= 1e-9, wf,
+                 fmt::format("the mass fractions sum to {:.12g}; allowed: 1 (within 1e-9)", sum));
       break;
     }
   }

@@ -37,6 +37,7 @@ double smallest_diameter(const Case& c) {
         d = std::min(d, r->diameter);
         break;
       case SizeDistribution::discrete:
+      case SizeDistribution::weight_fractions:
         for (double x : r->class_diameters) d = std::min(d, x);
         break;
       default:

@@ -1,4 +1,4 @@
-// Size-distribution moments and bounds (see size_distribution.hpp).
+// Size-distribution moments and bounds, Sauter mean (see size_distribution.hpp).
 #include "solver/io/size_distribution.hpp"
 
 #include <algorithm>
@@ -35,7 +35,42 @@ double gaussian_moment(const RandomInsertion& r, int k) {
   return num / den;
 }
 
+/// Classes that can be drawn: discrete with a non-zero number fraction,
+/// weight_fractions with a non-zero mass fraction.
+bool class_present(const RandomInsertion& r, std::size_t i) {
+  const auto& f = r.distribution == SizeDistribution::weight_fractions ? r.class_weight_fractions
+                                                                       : r.class_fractions;
+  return i >= f.size() || f[i] > 0;
+}
+
 }  // namespace
+
+std::vector<double> class_number_fractions(const RandomInsertion& r) {
+  if (r.distribution == SizeDistribution::discrete) return r.class_fractions;
+  if (r.distribution != SizeDistribution::weight_fractions) return {};
+  const std::size_t n = std::min(r.class_diameters.size(), r.class_weight_fractions.size());
+  std::vector<double> out(n);
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = r.class_weight_fractions[i] / std::pow(r.class_diameters[i], 3);
+    sum += out[i];
+  }
+  for (double& x : out) x /= sum;
+  return out;
+}
+
+double sauter_mean_diameter(const RandomInsertion& r) {
+  if (r.distribution == SizeDistribution::weight_fractions) {
+    double w = 0, w_over_d = 0;
+    for (std::size_t i = 0; i < r.class_diameters.size() && i < r.class_weight_fractions.size();
+         ++i) {
+      w += r.class_weight_fractions[i];
+      w_over_d += r.class_weight_fractions[i] / r.class_diameters[i];
+    }
+    return w / w_over_d;
+  }
+  return diameter_moment(r, 3) / diameter_moment(r, 2);
+}
 
 double smallest_diameter(const RandomInsertion& r) {
   switch (r.distribution) {
@@ -44,11 +79,11 @@ double smallest_diameter(const RandomInsertion& r) {
     case SizeDistribution::uniform:
     case SizeDistribution::gaussian:
       return r.diameter_min;
-    case SizeDistribution::discrete: {
+    case SizeDistribution::discrete:
+    case SizeDistribution::weight_fractions: {
       double d = INFINITY;
       for (std::size_t i = 0; i < r.class_diameters.size(); ++i)
-        if (i >= r.class_fractions.size() || r.class_fractions[i] > 0)
-          d = std::min(d, r.class_diameters[i]);
+        if (class_present(r, i)) d = std::min(d, r.class_diameters[i]);
       return d;
     }
   }
@@ -62,11 +97,11 @@ double largest_diameter(const RandomInsertion& r) {
     case SizeDistribution::uniform:
     case SizeDistribution::gaussian:
       return r.diameter_max;
-    case SizeDistribution::discrete: {
+    case SizeDistribution::discrete:
+    case SizeDistribution::weight_fractions: {
       double d = 0;
       for (std::size_t i = 0; i < r.class_diameters.size(); ++i)
-        if (i >= r.class_fractions.size() || r.class_fractions[i] > 0)
-          d = std::max(d, r.class_diameters[i]);
+        if (class_present(r, i)) d = std::max(d, r.class_diameters[i]);
       return d;
     }
   }
@@ -90,11 +125,13 @@ double diameter_moment(const RandomInsertion& r, int k) {
     }
     case SizeDistribution::gaussian:
       return gaussian_moment(r, k);
-    case SizeDistribution::discrete: {
+    case SizeDistribution::discrete:
+    case SizeDistribution::weight_fractions: {
+      const std::vector<double> n = class_number_fractions(r);
       double num = 0, den = 0;
-      for (std::size_t i = 0; i < r.class_diameters.size() && i < r.class_fractions.size(); ++i) {
-        num += r.class_fractions[i] * std::pow(r.class_diameters[i], k);
-        den += r.class_fractions[i];
+      for (std::size_t i = 0; i < r.class_diameters.size() && i < n.size(); ++i) {
+        num += n[i] * std::pow(r.class_diameters[i], k);
+        den += n[i];
       }
       return num / den;
     }

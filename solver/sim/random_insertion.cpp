@@ -9,6 +9,23 @@
 #include "solver/core/random.hpp"
 
 namespace fbvv::sim {
+namespace {
+/// The class whose cumulative share (of `total`) first exceeds u * total; the last
+/// class with a non-zero share when rounding leaves u at the top.
+double draw_class(const std::vector<double>& diameters, const std::vector<double>& share,
+                  double total, double u) {
+  const double target = u * total;
+  double acc = 0;
+  std::size_t last = 0;
+  for (std::size_t k = 0; k < share.size(); ++k) {
+    if (share[k] <= 0) continue;
+    acc += share[k];
+    last = k;
+    if (target < acc) return diameters[k];
+  }
+  return diameters[last];
+}
+}  // namespace
 
 double draw_diameter(const io::RandomInsertion& s, Random& rng) {
   switch (s.distribution) {
@@ -27,14 +44,17 @@ double draw_diameter(const io::RandomInsertion& s, Random& rng) {
           "particles.random: the Gaussian size distribution puts almost no "
           "probability inside [diameter_min, diameter_max]");
     }
-    case io::SizeDistribution::discrete: {
-      const double u = rng.uniform();
-      double acc = 0;
-      for (std::size_t k = 0; k < s.class_fractions.size(); ++k) {
-        acc += s.class_fractions[k];
-        if (u < acc) return s.class_diameters[k];
+    case io::SizeDistribution::discrete:
+      return draw_class(s.class_diameters, s.class_fractions, 1.0, rng.uniform());
+    case io::SizeDistribution::weight_fractions: {
+      // By number: class k with probability (w_k/d_k^3) / sum_j (w_j/d_j^3).
+      std::vector<double> weight(s.class_diameters.size());
+      double sum = 0;
+      for (std::size_t k = 0; k < weight.size(); ++k) {
+        weight[k] = s.class_weight_fractions[k] / std::pow(s.class_diameters[k], 3);
+        sum += weight[k];
       }
-      return s.class_diameters.back();
+      return draw_class(s.class_diameters, weight, sum, rng.uniform());
     }
   }
   return s.diameter;
@@ -112,6 +132,7 @@ double largest_diameter(const io::RandomInsertion& s) {
     case io::SizeDistribution::gaussian:
       return s.diameter_max > 0 ? s.diameter_max : s.diameter + 6 * s.diameter_std;
     case io::SizeDistribution::discrete:
+    case io::SizeDistribution::weight_fractions:
       return *std::max_element(s.class_diameters.begin(), s.class_diameters.end());
   }
   return s.diameter;

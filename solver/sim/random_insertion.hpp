@@ -1,5 +1,6 @@
 // Seeded random insertion of non-overlapping spheres in a box region, with sizes
-// drawn from a constant, uniform, truncated-Gaussian or discrete distribution.
+// drawn from a constant, uniform, truncated-Gaussian or discrete distribution (classes
+// by number, or by weight: n_i ~ w_i/d_i^3, the conical-bed PSDs of S2 Fig. 3).
 #pragma once
 #include <vector>
 
