@@ -223,6 +223,9 @@ struct GasSettings {
   double switch_voidage = 0.8;           ///< dense/dilute switch, (0, 1]
   double shape_factor = 1.0;             ///< Gidaspow phi in (0, 1]
   double drag_scale = 1.0;               ///< Gidaspow xi > 0
+  /// gas.drag_scale = "from_bond_number": xi = coupling::drag_scale_factor(
+  /// cohesion.bond_number) (S2 Fig. 2), evaluated when the coupling is built.
+  bool drag_scale_from_bond_number = false;
   std::string pressure_force = "k30_effective_buoyancy";  ///< | resolved_gradient | none
   std::string mapping = "cell_centre";                    ///< | cloud_in_cell
   std::string voidage_conversion = "hoomans";             ///< 2D: hoomans | layer

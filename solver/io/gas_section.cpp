@@ -83,6 +83,30 @@ void read_ramp(TableReader t, GasSettings& g) {
   t.finish();
 }
 
+/// gas.drag_scale: xi as a number, or "from_bond_number": xi(Bo_g) of S2 Fig. 2 from
+/// cohesion.bond_number, evaluated (and its range [5, 50] checked) by
+/// coupling::drag_scale_factor when the coupling is built.
+void read_drag_scale(TableReader& t, const Case& c, GasSettings& g) {
+  const TomlValue* v = t.find("drag_scale");
+  if (v == nullptr || !v->is_string()) {
+    g.drag_scale = positive(t, "drag_scale", t.number("drag_scale").value_or(g.drag_scale),
+                            "the drag scale factor xi");
+    return;
+  }
+  const std::string& text = v->as_string().str;
+  if (text != "from_bond_number")
+    t.fail_at(*v, t.key_path("drag_scale"),
+              fmt::format("found \"{}\"; allowed: a number xi > 0, or \"from_bond_number\" "
+                          "(xi(Bo_g) of S2 Fig. 2 from cohesion.bond_number)",
+                          text));
+  if (c.cohesion.model == CohesionModel::none || c.cohesion.bond_number < 0)
+    t.fail_at(*v, t.key_path("drag_scale"),
+              "\"from_bond_number\" takes xi from cohesion.bond_number, and the case has no "
+              "Bond number: give [cohesion] model = \"van_der_waals\" with bond_number (the "
+              "paper's Bo_g, 5 .. 50), or gas.drag_scale as a number");
+  g.drag_scale_from_bond_number = true;
+}
+
 }  // namespace
 
 double dense_bed_relaxation_time(double particle_density, double diameter, double viscosity) {
@@ -117,8 +141,7 @@ GasSettings read_gas(TableReader t, const Case& c) {
     g.shape_factor = t.number("shape_factor").value_or(g.shape_factor);
     if (!(g.shape_factor > 0 && g.shape_factor <= 1))
       t.fail("shape_factor", "allowed: the sphericity phi in (0, 1]");
-    g.drag_scale = positive(t, "drag_scale", t.number("drag_scale").value_or(g.drag_scale),
-                            "the drag scale factor xi");
+    read_drag_scale(t, c, g);
   } else {
     t.forbid("shape_factor", "drag = \"kuwagi\" does not use it (Gidaspow's phi)");
     t.forbid("drag_scale", "drag = \"kuwagi\" does not use it (Gidaspow's xi)");

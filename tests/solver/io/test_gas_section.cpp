@@ -75,6 +75,38 @@ TEST(GasSection, GidaspowDefaultsToTheResolvedPressureForce) {
   EXPECT_EQ(c.gas.pressure_force, "resolved_gradient");
 }
 
+/// Gidaspow drag with gas.drag_scale = `scale` (a TOML value), after `cohesion`.
+std::string gidaspow_case(const std::string& scale, const std::string& cohesion) {
+  return with_gas(replace_line(kGasTables, "dem_substeps = 20",
+                               "dem_substeps = 20\ndrag = \"gidaspow\"\ndrag_scale = " + scale)) +
+         cohesion;
+}
+const std::string kBondCohesion =
+    "\n[cohesion]\nmodel = \"van_der_waals\"\nbond_number = 25.0\nreference_diameter = 2e-4\n"
+    "h_max = 5e-6\n";
+
+TEST(GasSection, DragScaleFromTheBondNumber) {
+  const Case c =
+      load_case_string(gidaspow_case("\"from_bond_number\"", kBondCohesion), "case.toml");
+  EXPECT_TRUE(c.gas.drag_scale_from_bond_number);
+  const Case n = load_case_string(gidaspow_case("0.25", kBondCohesion), "case.toml");
+  EXPECT_FALSE(n.gas.drag_scale_from_bond_number);
+  EXPECT_EQ(n.gas.drag_scale, 0.25);
+}
+
+TEST(GasSection, DragScaleFromBondNumberNeedsOne) {
+  const std::string no_cohesion = gidaspow_case("\"from_bond_number\"", "");
+  EXPECT_THAT(load_error(no_cohesion), HasSubstr("gas.drag_scale"));
+  EXPECT_THAT(load_error(no_cohesion), HasSubstr("cohesion.bond_number"));
+  const std::string hamaker = gidaspow_case(
+      "\"from_bond_number\"",
+      "\n[cohesion]\nmodel = \"van_der_waals\"\nhamaker_constant = 1e-20\nh_max = 5e-6\n");
+  EXPECT_THAT(load_error(hamaker), HasSubstr("cohesion.bond_number"));
+  const std::string other = gidaspow_case("\"from_bond\"", kBondCohesion);
+  EXPECT_THAT(load_error(other), HasSubstr("gas.drag_scale"));
+  EXPECT_THAT(load_error(other), HasSubstr("\"from_bond_number\""));
+}
+
 TEST(GasSection, RampParses) {
   const std::string t = kGasTables + R"(
 [gas.ramp]
