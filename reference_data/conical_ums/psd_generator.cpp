@@ -13,7 +13,7 @@
 //   d32 = 1 / sum_i (w_i / d_i) = 58 um.
 // The floor w_min is the stated smallest fraction: a pure Gaussian through the stated
 // peak leaves its tail classes far below it (0.25 % instead of 1.0 % for the Gaussian
-// PSD with seven classes, 0.4 % with six, 3.6 % with five), so the classes the
+// PSD with seven classes, 0.33 % with six, 3.6 % with five), so the classes the
 // Gaussian would leave below w_min are held at w_min. Every stated number is then met
 // exactly; the floored classes are the one thing invented beyond a Gaussian.
 //
