@@ -1,14 +1,18 @@
 // Unit tests: a case with a [gas] table runs through run_case (the path `fbvv run`
 // takes; solver/sim/gas_coupling.cpp, coupled_gas_recorder.cpp): the coupled run
 // advances whole gas steps, samples Delta P(t) at the probe interval, computes the bed
-// weight per area from the layer depth, and a complete ramp reports u_mf.
+// weight per area from the layer depth, a complete ramp reports u_mf, and
+// gas.drag_scale = "from_bond_number" runs with xi(Bo_g) of S2 Fig. 2.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 
+#include "common/error.hpp"
+#include "solver/coupling/drag_scale_factor.hpp"
 #include "solver/io/case_file.hpp"
 #include "solver/sim/run_case.hpp"
 
@@ -140,6 +144,43 @@ TEST(GasCoupling, CompleteRampReportsBothBranches) {
       EXPECT_THAT(m.description, ::testing::HasSubstr("u_mf not extracted"));
     }
   EXPECT_TRUE(flagged);
+}
+
+/// The packed lattice with Gidaspow drag, gas.drag_scale = `scale`, and a Bond number.
+std::string gidaspow_bed(const std::string& scale, double bond_number) {
+  std::string text = lattice_case(
+      3, "[cohesion]\nmodel = \"van_der_waals\"\nbond_number = " + std::to_string(bond_number) +
+             "\nreference_diameter = 1e-3\nh_max = 1e-6\n");
+  text.replace(text.find("dem_substeps = 10"), 17,
+               "dem_substeps = 10\ndrag = \"gidaspow\"\ndrag_scale = " + scale);
+  return text;
+}
+
+TEST(GasCoupling, DragScaleFromTheBondNumberIsXiOfFig2) {
+  // The run with the string must be the run with the number xi(25) (= 0.3 - 0.1 log10 5,
+  // test_drag_scale_factor.cpp): the same Delta P, bit for bit; and differ from xi = 0.3.
+  const double xi25 = coupling::drag_scale_factor(25.0);
+  ASSERT_NEAR(xi25, 0.3 - 0.1 * std::log10(5.0), 1e-15);
+  const auto from_bond = run(gidaspow_bed("\"from_bond_number\"", 25.0), "xi_bond");
+  char number[64];
+  std::snprintf(number, sizeof number, "%.17g", xi25);
+  const auto given = run(gidaspow_bed(number, 25.0), "xi_number");
+  const auto other = run(gidaspow_bed("0.3", 25.0), "xi_other");
+  const double dp = metric(from_bond, "mean_pressure_drop");
+  EXPECT_GT(dp, 0.0);
+  EXPECT_EQ(dp, metric(given, "mean_pressure_drop"));
+  // More drag, more pressure drop: the scale factor reaches the coupling.
+  EXPECT_GT(metric(other, "mean_pressure_drop"), dp * 1.05);
+}
+
+TEST(GasCoupling, DragScaleFromABondNumberOutsideFig2IsRefused) {
+  try {
+    run(gidaspow_bed("\"from_bond_number\"", 60.0), "xi_out");
+    ADD_FAILURE() << "Bo_g = 60 accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("cohesion.bond_number = 60"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("[5, 50]"));
+  }
 }
 
 }  // namespace
