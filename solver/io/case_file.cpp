@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -415,13 +416,21 @@ CohesionSettings read_cohesion(TableReader t) {
 }
 
 /// cohesion.reference_diameter absent with bond_number: the Sauter mean d32 of a
-/// weight-fraction insertion (S2 defines Bo_g for the Sauter-mean particle). Without
-/// such an insertion the validation reports the key as required.
+/// weight-fraction insertion (S2 defines Bo_g for the Sauter-mean particle), written
+/// into the Case so that it shows the value used. A malformed table is left to the
+/// validation, which names its key; without such an insertion the validation reports
+/// reference_diameter as required.
 void default_bond_reference_diameter(Case& c) {
   auto& h = c.cohesion;
   const auto& r = c.particles.random;
   if (h.model == CohesionModel::none || h.bond_number < 0 || h.reference_diameter > 0) return;
-  if (r && r->distribution == SizeDistribution::weight_fractions)
+  if (!r || r->distribution != SizeDistribution::weight_fractions) return;
+  const auto& d = r->class_diameters;
+  const auto& w = r->class_weight_fractions;
+  bool usable = !d.empty() && d.size() == w.size();
+  for (std::size_t i = 0; usable && i < d.size(); ++i)
+    usable = std::isfinite(d[i]) && d[i] > 0 && std::isfinite(w[i]) && w[i] >= 0;
+  if (usable && std::abs(std::accumulate(w.begin(), w.end(), 0.0) - 1.0) <= 1e-9)
     h.reference_diameter = sauter_mean_diameter(*r);
 }
 

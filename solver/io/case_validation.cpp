@@ -228,12 +228,16 @@ void check_cohesion(const Case& c, const Checker& ck) {
   if (h.bond_number >= 0 || h.hamaker_constant < 0) {
     ck.require(std::isfinite(h.bond_number) && h.bond_number >= 0, "cohesion.bond_number",
                fmt::format("found {}; allowed: Bo_g >= 0", num(h.bond_number)));
-    ck.require(h.reference_diameter != 0, "cohesion.reference_diameter",
+    // 0 = absent: the Sauter mean of a weight-fraction insertion (checked with it).
+    const bool from_psd = h.reference_diameter == 0 && c.particles.random &&
+                          c.particles.random->distribution == SizeDistribution::weight_fractions;
+    ck.require(h.reference_diameter != 0 || from_psd, "cohesion.reference_diameter",
                "required value is missing: the diameter d_ref [m] of the granular Bond number "
                "(required with bond_number unless particles.random is a distribution = "
                "\"weight_fractions\", whose Sauter mean is then the default)");
-    ck.positive(h.reference_diameter, "cohesion.reference_diameter",
-                "the Bond-number reference diameter [m]");
+    if (!from_psd)
+      ck.positive(h.reference_diameter, "cohesion.reference_diameter",
+                  "the Bond-number reference diameter [m]");
     ck.require(c.simulation.gravity.norm() > 0, "cohesion.bond_number",
                "the granular Bond number needs gravity != 0 (give hamaker_constant instead)");
   } else {

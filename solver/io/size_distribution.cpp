@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/contact/van_der_waals.hpp"
 #include "solver/core/constants.hpp"
 
 namespace fbvv::io {
@@ -60,15 +61,8 @@ std::vector<double> class_number_fractions(const RandomInsertion& r) {
 }
 
 double sauter_mean_diameter(const RandomInsertion& r) {
-  if (r.distribution == SizeDistribution::weight_fractions) {
-    double w = 0, w_over_d = 0;
-    for (std::size_t i = 0; i < r.class_diameters.size() && i < r.class_weight_fractions.size();
-         ++i) {
-      w += r.class_weight_fractions[i];
-      w_over_d += r.class_weight_fractions[i] / r.class_diameters[i];
-    }
-    return w / w_over_d;
-  }
+  if (r.distribution == SizeDistribution::weight_fractions)  // 1 / sum(w_i/d_i)
+    return contact::sauter_mean_diameter(r.class_diameters, r.class_weight_fractions);
   return diameter_moment(r, 3) / diameter_moment(r, 2);
 }
 

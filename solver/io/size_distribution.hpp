@@ -29,8 +29,9 @@ double diameter_moment(const RandomInsertion& r, int k);
 /// weight_fractions: n_i = (w_i/d_i^3) / sum_k (w_k/d_k^3)); empty for the others.
 std::vector<double> class_number_fractions(const RandomInsertion& r);
 
-/// Sauter mean diameter d32 = E[d^3]/E[d^2] [m]; for weight fractions
-/// 1 / sum_i (w_i/d_i) (w normalised), the same number without the detour via n_i.
+/// Sauter mean diameter d32 = E[d^3]/E[d^2] [m] of a valid distribution; for weight
+/// fractions 1 / sum_i (w_i/d_i) (w normalised), the same number without the detour
+/// via n_i (contact::sauter_mean_diameter).
 double sauter_mean_diameter(const RandomInsertion& r);
 
 /// Mean volume of one particle [m^3] in 3D (pi/6 E[d^3]), or mean disc area [m^2]

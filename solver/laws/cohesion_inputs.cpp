@@ -1,7 +1,9 @@
-// The van der Waals cohesion of a case (see cohesion_inputs.hpp).
+// The van der Waals cohesion of a case (see cohesion_inputs.hpp); the Bond number's
+// reference diameter defaults to the Sauter mean of a weight-fraction insertion.
 #include "solver/laws/cohesion_inputs.hpp"
 
 #include "solver/io/case.hpp"
+#include "solver/io/size_distribution.hpp"
 
 namespace fbvv::laws {
 
@@ -12,11 +14,19 @@ std::optional<contact::VanDerWaalsParams> van_der_waals_params(const io::Case& c
   v.min_separation = h.min_separation;
   v.cutoff_separation = h.max_separation;
   v.wall_cohesion = h.walls_cohesive;
-  v.hamaker_constant = h.hamaker_constant >= 0
-                           ? h.hamaker_constant
-                           : contact::hamaker_from_granular_bond_number(
-                                 h.bond_number, h.reference_diameter, c.material.density,
-                                 c.simulation.gravity.norm(), h.min_separation);
+  if (h.hamaker_constant >= 0) {
+    v.hamaker_constant = h.hamaker_constant;
+  } else {
+    // d_ref: as given, or (0, a case built in code) the Sauter mean of a weight-fraction
+    // insertion, the default a case file writes into the Case.
+    const auto& r = c.particles.random;
+    const double d_ref =
+        h.reference_diameter == 0 && r && r->distribution == io::SizeDistribution::weight_fractions
+            ? io::sauter_mean_diameter(*r)
+            : h.reference_diameter;
+    v.hamaker_constant = contact::hamaker_from_granular_bond_number(
+        h.bond_number, d_ref, c.material.density, c.simulation.gravity.norm(), h.min_separation);
+  }
   return v;
 }
 

@@ -116,6 +116,15 @@ TEST(WeightFractionKeys, BondReferenceDiameterDefaultsToTheSauterMean) {
   EXPECT_EQ(given.cohesion.reference_diameter, 58e-6);
 }
 
+TEST(WeightFractionKeys, AMalformedWeightTableIsReportedNotTheReferenceDiameter) {
+  std::string text = bond_case("");
+  text = replace_line(text, "class_weight_fractions = [0.25, 0.5, 0.25]",
+                      "class_weight_fractions = [0.25, 0.5]");
+  const std::string message = load_error(text);
+  EXPECT_THAT(message, HasSubstr("particles.random.class_weight_fractions"));
+  EXPECT_THAT(message, HasSubstr("has 2 entries but class_diameters has 3"));
+}
+
 TEST(WeightFractionKeys, BondReferenceDiameterIsRequiredWithoutAWeightTable) {
   const std::string message = load_error(bond_case("", false));
   EXPECT_THAT(message, HasSubstr("cohesion.reference_diameter"));

@@ -96,6 +96,11 @@ TEST(GranularBondNumber, WithoutAReferenceDiameterTheSauterMeanOfThePsdIsTheRefe
   EXPECT_NEAR(io::sauter_mean_diameter(*c.particles.random), d32, 1e-15 * d32);
   const double weight = 1730.0 * kPi * d32 * d32 * d32 / 6 * 9.81;
   EXPECT_NEAR(pair_attraction(c, d32, 0.5e-9), 25.0 * weight, 1e-13 * 25.0 * weight);
+  // A case built in code may leave reference_diameter at 0 (absent): the laws take the
+  // same Sauter mean.
+  io::Case in_code = c;
+  in_code.cohesion.reference_diameter = 0;
+  EXPECT_EQ(pair_attraction(in_code, d32, 0.5e-9), pair_attraction(c, d32, 0.5e-9));
   // Every other pair uses the same effective H with its own R*: two 90 um spheres feel
   // (90/d32) times the reference force, their own Bond number is 25 (d32/90)^2.
   EXPECT_NEAR(pair_attraction(c, 90e-6, 0.5e-9), 25.0 * weight * 90e-6 / d32,
