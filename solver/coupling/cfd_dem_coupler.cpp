@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "solver/core/constants.hpp"
 #include "solver/coupling/gidaspow_particle_force.hpp"
 #include "solver/coupling/kuwagi_particle_force.hpp"
 #include "solver/coupling/pressure_gradient_force.hpp"
@@ -54,6 +55,14 @@ CfdDemCoupler::CfdDemCoupler(fluid::GasSolver& gas, const fluid::GeometryMask& m
     throw InputError("coupling: voidage dimension (" + std::to_string(settings_.voidage.dimension) +
                      ") differs from the DEM dimension (" +
                      std::to_string(dem.settings().dimension) + ")");
+  if (gas.grid().axisymmetric()) {
+    if (settings_.voidage.dimension != 3)
+      throw InputError("coupling: an axisymmetric gas grid needs a 3D DEM (dimension 3)");
+    if (!(settings_.voidage.depth <= 2 * constants::pi * (1 + 1e-12)))
+      throw InputError(
+          "coupling: on an axisymmetric grid the voidage depth is the sector angle of the "
+          "particle domain, in (0, 2 pi] rad");
+  }
   fluid_volume_ = gas.state().metrics.fluid_volume;
   map_particles();
   gas_->set_initial_voidage(voidage_.voidage);
@@ -87,13 +96,29 @@ void CfdDemCoupler::apply_particle_forces() {
   balance_ = ExchangeBalance{};
   const bool resolved = settings_.pressure_force == ParticlePressureForce::resolved_gradient;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3 drag = particle_drag_force(map_, i, entries_, cells_);
-    Vec3 pressure = particle_effective_buoyancy(map_, i, entries_, cells_);
-    if (resolved) pressure += pressure_gradient_force(map_, i, sphere_volume(p.radius[i]), cells_);
-    if (settings_.voidage.dimension == 2) pressure.z() = 0;
-    p.external_force[i] = drag + pressure;
-    balance_.particle_drag += drag;
-    balance_.particle_pressure += pressure;
+    const SlotSums drag =
+        particle_slot_force(map_, i, entries_.drag, entries_.reference_velocity, cells_);
+    SlotSums pressure =
+        particle_slot_force(map_, i, entries_.buoyancy, entries_.reference_velocity, cells_);
+    if (resolved) {
+      const double vp = sphere_volume(p.radius[i]);
+      for (int s = 0; s < max_cells_per_particle; ++s) {
+        const int c = map_.cell(i, s);
+        if (c < 0) continue;
+        pressure.add(map_, i, s,
+                     -vp * map_.weight(i, s) *
+                         (cells_.pressure_gradient[0][c] * map_.radial_direction(i, s) +
+                          cells_.pressure_gradient[1][c] * Vec3::UnitY()));
+      }
+    }
+    if (settings_.voidage.dimension == 2) {
+      pressure.force.z() = 0;
+      pressure.grid.z() = 0;
+    }
+    p.external_force[i] = drag.force + pressure.force;
+    balance_.particle_drag += drag.grid;
+    balance_.particle_pressure += pressure.grid;
+    balance_.particle_drag_cartesian += drag.force;
   }
   balance_.gas_drag_source =
       total_gas_drag_source(drag_, fluid_volume_, cells_) * settings_.voidage.depth;

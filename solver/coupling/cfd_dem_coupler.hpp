@@ -68,11 +68,15 @@ struct CouplerTimes {
   double total() const { return mapping + gas + particle_forces + dem; }
 };
 
-/// Sums of the last force evaluation (x, y), for balances and diagnostics.
+/// Sums of the last force evaluation, for balances and diagnostics, in grid components
+/// summed per slot in each slot's cell frame (momentum_exchange.hpp): x = x (planar) or
+/// r (axisymmetric: sum_k F_k . d_k), y = y, z = z (planar, 0 for the drag) or the
+/// azimuthal part sum_k F_k . phi_hat (axisymmetric; it has no gas counterpart).
 struct ExchangeBalance {
-  Vec3 particle_drag = Vec3::Zero();      ///< sum_i F_drag,i [N]
-  Vec3 particle_pressure = Vec3::Zero();  ///< sum_i of the pressure / buoyancy forces [N]
-  Vec3 gas_drag_source = Vec3::Zero();    ///< sum_c V_c S_c x depth [N]
+  Vec3 particle_drag = Vec3::Zero();            ///< sum_i F_drag,i, grid components [N]
+  Vec3 particle_pressure = Vec3::Zero();        ///< sum_i of the pressure / buoyancy forces [N]
+  Vec3 gas_drag_source = Vec3::Zero();          ///< sum_c V_c S_c x depth [N] (x or r, y)
+  Vec3 particle_drag_cartesian = Vec3::Zero();  ///< sum_i F_drag,i, DEM x, y, z [N]
   Vec3 total_particle_force() const { return particle_drag + particle_pressure; }
 };
 

@@ -12,14 +12,17 @@ void kuwagi_particle_coefficients(const ParticleCellMap& map, const VoidageField
   const std::size_t n = map.particle_count();
   const int nc = static_cast<int>(fluid_volume.size());
   out.resize(n);
-  // Mean particle velocity per cell (weights sum_i w_ic).
+  // Mean particle velocity per cell (weights sum_i w_ic), in the cell's own frame:
+  // (radial along each slot's d_k, axial, azimuthal).
   std::vector<Vec3> mean(nc, Vec3::Zero());
   std::vector<double> wsum(nc, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     for (int s = 0; s < max_cells_per_particle; ++s) {
       const int c = map.cell(i, s);
       if (c < 0) continue;
-      mean[c] += map.weight(i, s) * velocity[i];
+      const Vec3& v = velocity[i];
+      mean[c] += map.weight(i, s) *
+                 Vec3(v.dot(map.radial_direction(i, s)), v.y(), v.dot(map.azimuthal_unit(i)));
       wsum[c] += map.weight(i, s);
     }
   for (int c = 0; c < nc; ++c)
@@ -32,16 +35,20 @@ void kuwagi_particle_coefficients(const ParticleCellMap& map, const VoidageField
       const std::size_t k = i * max_cells_per_particle + s;
       if (c < 0 || fluid_volume[c] <= 0 || map.weight(i, s) == 0) continue;
       const double eps = voidage.voidage[c];
-      const Vec3 u(gas.velocity[0][c], gas.velocity[1][c], 0.0);
+      const Vec3 u = slot_gas_velocity(map, i, s, c, gas);
       if (kuwagi_is_dense(eps, params)) {
-        const Vec3 slip = u - Vec3(mean[c].x(), mean[c].y(), 0.0);
+        // The cell's mean velocity seen from this slot (the same slip for every slot of
+        // the cell: d_k, e_y and phi_hat are orthonormal).
+        const Vec3 vbar = mean[c].x() * map.radial_direction(i, s) + mean[c].y() * Vec3::UnitY() +
+                          mean[c].z() * map.azimuthal_unit(i);
+        const Vec3 slip = map.resolved(u - vbar);
         const double beta = kuwagi_dense_gas_beta(eps, d, slip.norm(), params);
         const double n_cell = wsum[c] / depth;
         out.drag[k] = beta * fluid_volume[c] / n_cell;
         out.buoyancy[k] = k30_buoyancy ? vp * beta / eps : 0.0;
-        out.reference_velocity[k] = mean[c];
+        out.reference_velocity[k] = vbar;
       } else {
-        const Vec3 slip = u - Vec3(velocity[i].x(), velocity[i].y(), 0.0);
+        const Vec3 slip = map.resolved(u - velocity[i]);
         out.drag[k] = kuwagi_dilute_particle_coefficient(eps, d, slip.norm(), params);
         out.reference_velocity[k] = velocity[i];
       }

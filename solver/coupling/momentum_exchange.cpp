@@ -17,7 +17,7 @@ void assemble_gas_drag(const ParticleCellMap& map, const DragEntries& e,
       if (c < 0 || e.drag[k] == 0) continue;
       const double wc = map.weight(i, s) * e.drag[k] * inv_depth;
       C[c] += wc;
-      out.particle_velocity[0][c] += wc * e.reference_velocity[k].x();
+      out.particle_velocity[0][c] += wc * e.reference_velocity[k].dot(map.radial_direction(i, s));
       out.particle_velocity[1][c] += wc * e.reference_velocity[k].y();
     }
   out.beta.setZero(nc);

@@ -11,6 +11,11 @@
 //    voidage_2d_to_3d.hpp (hoomans by default; layer of thickness `depth`).
 // Each particle counts as 1/depth of itself per metre of the gas grid's depth, so the
 // drag reaction of the cell is sum_i w_ic F_i / depth (momentum_exchange.hpp).
+// Axisymmetric r–z grid (the vessel axis along DEM y): V_c is the volume per radian
+// (r_c dr dz) and `depth` is the sector angle Theta [rad] of the 3D particle domain
+// (2 pi for the full cone, io::ConeVessel::sector_angle_deg):
+//   eps_c = 1 - sum_i w_ic V_p,i / (Theta theta_c V_c),
+// the particle at r = sqrt(x^2 + z^2) (particle_cell_map.hpp); exact likewise.
 // The voidage is kept >= min_voidage (overpacked or nearly closed cut cells); the
 // number of clamped cells is reported, and volume is conserved exactly when none is.
 #pragma once
@@ -25,8 +30,9 @@
 namespace fbvv::coupling {
 
 struct VoidageSettings {
-  int dimension = 3;                                  ///< of the DEM: 2 (one layer) or 3 (slab)
-  double depth = 0;                                   ///< slab or layer thickness [m] > 0
+  int dimension = 3;  ///< of the DEM: 2 (one layer) or 3 (slab)
+  /// Planar: slab or layer thickness [m] > 0; axisymmetric: sector angle [rad] in (0, 2 pi].
+  double depth = 0;
   Voidage2DTo3D conversion = Voidage2DTo3D::hoomans;  ///< 2D only
   double min_voidage = 0.1;                           ///< in (0, 1)
 };
@@ -36,8 +42,8 @@ void validate(const VoidageSettings& s);
 
 struct VoidageField {
   Eigen::VectorXd voidage;       ///< eps per cell
-  Eigen::VectorXd solid_volume;  ///< sum w V_p / depth per cell [m^3 per m depth]
-  Eigen::VectorXd count;         ///< sum w / depth per cell [1 per m depth]
+  Eigen::VectorXd solid_volume;  ///< sum w V_p / depth per cell [m^3 per m depth, or radian]
+  Eigen::VectorXd count;         ///< sum w / depth per cell [1 per m depth, or radian]
   int clamped_cells = 0;         ///< cells raised to min_voidage
 };
 
