@@ -37,9 +37,11 @@ void CoupledGasRecorder::step() {
 void CoupledGasRecorder::add_results(results::CaseResult& r) const {
   using results::info;
   const double wa = gas_.weight_per_area();
-  r.metrics.push_back(
-      info("bed_weight_per_area", wa, "Pa",
-           "sum m g / (width x depth), depth " + std::to_string(gas_.depth()) + " m"));
+  r.metrics.push_back(info(
+      "bed_weight_per_area", wa, "Pa",
+      gas_.cone() ? "sum m g / (distributor area of the sector, " +
+                        std::to_string(gas_.cross_section()) + " m^2)"
+                  : "sum m g / (width x depth), depth " + std::to_string(gas_.depth()) + " m"));
   r.metrics.push_back(info("gas_time_step", gas_.gas_time_step(), "s", "dt_DEM x dem_substeps"));
   r.metrics.push_back(info("gas_iterations_mean", steps_ ? double(iterations_) / steps_ : 0.0, "1",
                            "SIMPLEC iterations per gas step"));

@@ -3,9 +3,11 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "common/error.hpp"
+#include "solver/coupling/cone_gas_domain.hpp"
 #include "solver/coupling/voidage_2d_to_3d.hpp"
 #include "solver/fluid/cut_wall_shear.hpp"
 #include "solver/fluid/geometry_mask.hpp"
@@ -25,19 +27,82 @@ double coupling_depth(const io::Case& c, const dem::DemSystem& dem) {
   return sum / static_cast<double>(p.size());
 }
 
+/// Checks of a coupled case in a cone (InputError naming the key).
+void check_cone_case(const io::Case& c) {
+  const ConeGeometry& g = c.cone.geometry;
+  if (c.simulation.dimension != 3)
+    throw InputError(
+        "simulation.dimension: a [cone] case couples 3D particles to the "
+        "axisymmetric gas (dimension = 3)");
+  const Vec3& gr = c.simulation.gravity;
+  if (gr.x() != 0 || gr.z() != 0)
+    throw InputError(
+        "simulation.gravity: with [cone] gravity must point along the vessel axis "
+        "(-y): x and z components 0");
+  if (!c.gas.inlet.nozzle_cells.empty())
+    throw InputError(
+        "gas.inlet.nozzles: not available with [cone] (the inlet is the "
+        "distributor disc r < inlet radius)");
+  if (c.gas.depth > 0)
+    throw InputError(
+        "gas.depth: not used with [cone] (the gas grid is per radian; the sector "
+        "angle cone.sector_angle stands for the depth)");
+  if (!(c.cone.sector_angle_deg > 0 && c.cone.sector_angle_deg <= 360))
+    throw InputError("cone.sector_angle: must lie in (0, 360] deg");
+  // The DEM box must contain the vessel (the full cone: the disc of radius R_o about the
+  // axis; a sector: the axis, with R_o of room from it in x or z).
+  const Vec3 &lo = c.domain.min, &hi = c.domain.max;
+  const double ro = g.top_radius, y0 = g.base_height, y1 = g.base_height + g.column_height;
+  const double tol = 1e-12 * std::max(ro, g.column_height);
+  bool contains = lo.y() <= y0 + tol && hi.y() >= y1 - tol;
+  if (c.cone.sector_angle_deg >= 360) {
+    contains = contains && lo.x() <= -ro + tol && hi.x() >= ro - tol && lo.z() <= -ro + tol &&
+               hi.z() >= ro - tol;
+  } else {
+    const bool axis_inside = lo.x() <= tol && hi.x() >= -tol && lo.z() <= tol && hi.z() >= -tol;
+    const double reach = std::max({-lo.x(), hi.x(), -lo.z(), hi.z()});
+    contains = contains && axis_inside && reach >= ro - tol;
+  }
+  if (!contains)
+    throw InputError(fmt::format(
+        "domain: the box [{}, {}, {}] - [{}, {}, {}] m must contain the cone vessel (y from the "
+        "distributor {} to the column top {} m; {} of radius {} m about the axis x = z = 0)",
+        lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), y0, y1,
+        c.cone.sector_angle_deg >= 360 ? "the disc" : "the sector", ro));
+  if (!(c.gas.probe_high > y0 && c.gas.probe_high <= y1 + tol))
+    throw InputError(
+        fmt::format("gas.probe.y_high: with [cone] the probe runs from the "
+                    "distributor (y = {} m) up to y_high, which must lie in ({}, {}] m",
+                    y0, y0, y1));
+}
+
 }  // namespace
 
 CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas) {
   const io::GasSettings& g = settings_;
-  grid_ = std::make_unique<fluid::StaggeredGrid>(
-      fluid::GridSpec{g.cells_x, g.cells_y, c.domain.min.x(), c.domain.max.x(), c.domain.min.y(),
-                      c.domain.max.y()});
-  mask_ = std::make_unique<fluid::GeometryMask>(fluid::open_mask(*grid_));
-  bc_.emplace(*grid_);
-  const auto wall = g.side_walls == "no_slip" ? fluid::BoundaryKind::no_slip_wall
-                                              : fluid::BoundaryKind::free_slip_wall;
-  bc_->wall(fluid::Side::west, wall).wall(fluid::Side::east, wall);
-  bc_->pressure_outlet(fluid::Side::north, 0.0);
+  cone_ = c.cone.enabled;
+  const bool no_slip = g.side_walls == "no_slip";
+  fluid::CutWallShear shear;
+  if (cone_) {
+    check_cone_case(c);
+    const coupling::ConeGasDomain dom =
+        coupling::cone_gas_domain(c.cone.geometry, g.cells_x, g.cells_y);
+    grid_ = std::make_unique<fluid::StaggeredGrid>(dom.grid);
+    mask_ = std::make_unique<fluid::GeometryMask>(fluid::profile_mask(*grid_, dom.wall));
+    bc_.emplace(coupling::cone_boundary_conditions(*grid_, 0.0, no_slip));
+    shear = no_slip ? fluid::cut_wall_shear(*grid_, dom.wall) : fluid::no_cut_wall_shear(*grid_);
+  } else {
+    grid_ = std::make_unique<fluid::StaggeredGrid>(
+        fluid::GridSpec{g.cells_x, g.cells_y, c.domain.min.x(), c.domain.max.x(), c.domain.min.y(),
+                        c.domain.max.y()});
+    mask_ = std::make_unique<fluid::GeometryMask>(fluid::open_mask(*grid_));
+    bc_.emplace(*grid_);
+    const auto wall =
+        no_slip ? fluid::BoundaryKind::no_slip_wall : fluid::BoundaryKind::free_slip_wall;
+    bc_->wall(fluid::Side::west, wall).wall(fluid::Side::east, wall);
+    bc_->pressure_outlet(fluid::Side::north, 0.0);
+    shear = fluid::no_cut_wall_shear(*grid_);
+  }
   fluid::GasPhysics physics;
   physics.convection = true;
   physics.scheme = g.convection == "central" ? fluid::ConvectionScheme::central
@@ -46,7 +111,7 @@ CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas
   physics.gravity = g.gravity;
   physics.gravity_x = c.simulation.gravity.x();
   physics.gravity_y = c.simulation.gravity.y();
-  physics.cut_walls_no_slip = false;
+  physics.cut_walls_no_slip = cone_ && no_slip;
   fluid::SimpleSettings simple;  // SIMPLEC, as the coupled verification cases
   simple.consistent = true;
   simple.pressure_relaxation = 1.0;
@@ -62,7 +127,7 @@ CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas
   }
   const double u0 = ramp_ ? ramp_->level_velocity(0) : g.inlet.superficial_velocity;
   set_inlet(u0);
-  gas_ = std::make_unique<fluid::GasSolver>(*grid_, *mask_, fluid::no_cut_wall_shear(*grid_), *bc_,
+  gas_ = std::make_unique<fluid::GasSolver>(*grid_, *mask_, std::move(shear), *bc_,
                                             fluid::GasProperties{g.density, g.viscosity}, physics,
                                             simple);
   coupling::CouplerSettings cs;
@@ -78,16 +143,22 @@ CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas
       coupling::particle_pressure_force_from_string(g.pressure_force, "gas.pressure_force");
   cs.kernel = coupling::mapping_kernel_from_string(g.mapping, "gas.mapping");
   cs.voidage.dimension = c.simulation.dimension;
-  depth_ = coupling_depth(c, dem);
+  depth_ = cone_ ? c.cone.sector_angle_deg * std::numbers::pi / 180.0 : coupling_depth(c, dem);
   cs.voidage.depth = depth_;
   cs.voidage.conversion =
       coupling::voidage_conversion_from_string(g.voidage_conversion, "gas.voidage_conversion");
   coupler_ = std::make_unique<coupling::CfdDemCoupler>(*gas_, *mask_, dem, cs);
-  probe_ = std::make_unique<coupling::PressureDropProbe>(*grid_, g.probe_low, g.probe_high);
+  // With [cone] the probe references the distributor (the inlet face; the probe
+  // extrapolates the pressure in the half cell next to it).
+  probe_ = std::make_unique<coupling::PressureDropProbe>(
+      *grid_, cone_ ? c.cone.geometry.base_height : g.probe_low, g.probe_high);
   double weight = 0;
   const auto& p = dem.particles();
   for (std::size_t i = 0; i < p.size(); ++i) weight += p.mass[i] * c.simulation.gravity.norm();
-  weight_per_area_ = weight / ((c.domain.max.x() - c.domain.min.x()) * depth_);
+  const double r_in = c.cone.geometry.inlet_radius;
+  area_ = cone_ ? depth_ * r_in * r_in / 2  // the distributor disc of the sector
+                : (c.domain.max.x() - c.domain.min.x()) * depth_;
+  weight_per_area_ = weight / area_;
   start_time_ = dem.time();
   level_ = 0;
 }
@@ -95,7 +166,7 @@ CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas
 void CoupledGas::set_inlet(double u) {
   if (u == inlet_velocity_) return;
   const auto& g = settings_;
-  if (g.inlet.nozzle_cells.empty()) {
+  if (cone_ || g.inlet.nozzle_cells.empty()) {
     bc_->uniform_inlet(fluid::Side::south, u);
   } else {
     // The nozzles carry the whole flow of the superficial velocity u.
