@@ -102,13 +102,17 @@ void CfdDemCoupler::apply_particle_forces() {
         particle_slot_force(map_, i, entries_.buoyancy, entries_.reference_velocity, cells_);
     if (resolved) {
       const double vp = sphere_volume(p.radius[i]);
-      for (int s = 0; s < max_cells_per_particle; ++s) {
-        const int c = map_.cell(i, s);
-        if (c < 0) continue;
-        pressure.add(map_, i, s,
-                     -vp * map_.weight(i, s) *
-                         (cells_.pressure_gradient[0][c] * map_.radial_direction(i, s) +
-                          cells_.pressure_gradient[1][c] * Vec3::UnitY()));
+      const Vec3 f = pressure_gradient_force(map_, i, vp, cells_);
+      pressure.force += f;
+      if (!map_.axisymmetric()) {
+        pressure.grid += f;  // planar: the grid components are the Cartesian ones
+      } else {
+        for (int s = 0; s < max_cells_per_particle; ++s) {  // per slot, in its cell's frame
+          const int c = map_.cell(i, s);
+          if (c < 0) continue;
+          pressure.grid -= vp * map_.weight(i, s) *
+                           Vec3(cells_.pressure_gradient[0][c], cells_.pressure_gradient[1][c], 0);
+        }
       }
     }
     if (settings_.voidage.dimension == 2) {

@@ -6,7 +6,9 @@
 //
 // and the gas feels S_P = -(1/V_c) sum_i xi f_d,i (momentum_exchange.hpp). S2's
 // particles also feel the pressure gradient (pressure_gradient_force.hpp), which the
-// coupler adds. Slips use the gas velocity of the previous gas step.
+// coupler adds. Slips use the gas velocity of the previous gas step, seen from each
+// slot's cell frame (u_c = u_r d_k + u_y e_y on an axisymmetric grid; the particle's
+// azimuthal velocity is part of the slip, the gas having no swirl).
 #pragma once
 #include <vector>
 

@@ -10,8 +10,12 @@
 //   so F_p = f V_c/n + V_p f/eps = f V_c/(eps n) whenever n V_p = (1 - eps) V_c.
 //  dilute cell (eps_c >= 0.8): Wen–Yu on the particle's own slip (Eq. 31–33):
 //     drag      c = c_WY(eps_c, d_i, |u_c - v_i|),  v_ref = v_i,  no buoyancy term.
-// V_c is the open (fluid) cell volume per metre of depth. The slips use the gas
-// velocity of the previous gas step (the coefficients are then used implicitly).
+// V_c is the open (fluid) cell volume per metre of depth (per radian on an axisymmetric
+// grid, `depth` then the sector angle). The slips use the gas velocity of the previous
+// gas step (the coefficients are then used implicitly). Velocities are seen from each
+// slot's cell frame (particle_cell_map.hpp): u_c = u_r d_k + u_y e_y, and vbar_c is the
+// cell's mean in its own (radial along d_k, axial, azimuthal) components; planar slips
+// drop the depth component, axisymmetric ones keep the azimuthal one (no gas swirl).
 #pragma once
 #include <vector>
 

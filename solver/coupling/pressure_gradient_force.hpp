@@ -9,6 +9,10 @@
 // across a bed that lies away from the domain boundaries: a fixed bed then carries
 // sum_i F_i = Delta P A exactly (the packed-bed verification case checks it to 1e-6).
 // In a bed with gas gravity the hydrostatic part of grad p is the buoyancy rho_g V_p g.
+// On an axisymmetric grid (grad p)_c is (dp/dr r_hat + dp/dy e_y) at the particle, the
+// radial part falling to 0 on the axis (particle_cell_map.hpp); summed over a fixed bed
+// in a cone, the forces carry Delta P A_in minus the gas pressure force on the inclined
+// wall (packed-cone).
 #pragma once
 #include "solver/core/vec.hpp"
 #include "solver/coupling/gas_interpolation.hpp"
