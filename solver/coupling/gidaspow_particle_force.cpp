@@ -18,7 +18,7 @@ void gidaspow_particle_coefficients(const ParticleCellMap& map, const VoidageFie
       const std::size_t k = i * max_cells_per_particle + s;
       if (c < 0 || fluid_volume[c] <= 0 || map.weight(i, s) == 0) continue;
       const double eps = voidage.voidage[c];
-      const Vec3 slip = map.resolved(slot_gas_velocity(map, i, s, c, gas) - velocity[i]);
+      const Vec3 slip = map.in_gas_frame(slot_gas_velocity(map, i, s, c, gas) - velocity[i]);
       out.drag[k] = gidaspow_particle_coefficient(eps, d, vp, slip.norm(), params);
       out.reference_velocity[k] = velocity[i];
     }

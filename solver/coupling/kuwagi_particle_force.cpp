@@ -41,14 +41,14 @@ void kuwagi_particle_coefficients(const ParticleCellMap& map, const VoidageField
         // the cell: d_k, e_y and phi_hat are orthonormal).
         const Vec3 vbar = mean[c].x() * map.radial_direction(i, s) + mean[c].y() * Vec3::UnitY() +
                           mean[c].z() * map.azimuthal_unit(i);
-        const Vec3 slip = map.resolved(u - vbar);
+        const Vec3 slip = map.in_gas_frame(u - vbar);
         const double beta = kuwagi_dense_gas_beta(eps, d, slip.norm(), params);
         const double n_cell = wsum[c] / depth;
         out.drag[k] = beta * fluid_volume[c] / n_cell;
         out.buoyancy[k] = k30_buoyancy ? vp * beta / eps : 0.0;
         out.reference_velocity[k] = vbar;
       } else {
-        const Vec3 slip = map.resolved(u - velocity[i]);
+        const Vec3 slip = map.in_gas_frame(u - velocity[i]);
         out.drag[k] = kuwagi_dilute_particle_coefficient(eps, d, slip.norm(), params);
         out.reference_velocity[k] = velocity[i];
       }

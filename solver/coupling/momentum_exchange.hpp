@@ -64,7 +64,7 @@ inline SlotSums particle_slot_force(const ParticleCellMap& map, std::size_t i,
     const int c = map.cell(i, s);
     const std::size_t k = i * max_cells_per_particle + s;
     if (c < 0 || coefficient[k] == 0) continue;
-    const Vec3 slip = map.resolved(slot_gas_velocity(map, i, s, c, gas) - reference[k]);
+    const Vec3 slip = map.in_gas_frame(slot_gas_velocity(map, i, s, c, gas) - reference[k]);
     out.add(map, i, s, map.weight(i, s) * coefficient[k] * slip);
   }
   return out;

@@ -84,7 +84,7 @@ class ParticleCellMap {
   }
   /// A velocity or force with the component the gas grid does not resolve: planar
   /// drops z (the depth), axisymmetric keeps everything (the azimuthal part is real).
-  Vec3 resolved(const Vec3& v) const { return axisymmetric_ ? v : Vec3(v.x(), v.y(), 0.0); }
+  Vec3 in_gas_frame(const Vec3& v) const { return axisymmetric_ ? v : Vec3(v.x(), v.y(), 0.0); }
 
   /// Transposed mapping: sum_i w_ic q_i per cell (out resized to the cell count).
   void scatter(const std::vector<double>& per_particle, std::vector<double>& per_cell) const;
