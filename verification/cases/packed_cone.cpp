@@ -85,7 +85,7 @@ using constants::pi;
 constexpr double kD = 1e-3, kMu = 1.8e-5, kRhoG = 1.2, kRhoP = 2500;  // glass in air
 const double kA = kD * std::cbrt(pi / 3.0);  // lattice spacing: solid fraction 1/2
 constexpr int kNr = 12, kPipeRows = 3, kBedRows = 24, kFreeRows = 8;
-constexpr double kHalfAngleDeg = 3.0, kSector = 2 * pi;
+constexpr double kHalfAngleDeg = 3.0, kFullCone = 2 * pi, kSector60 = pi / 3;
 // The gas's viscous stress (needed by the steady solve in the particle-free cells) at a
 // hundredth of the air viscosity: see the header, item 2.
 constexpr double kStressFactor = 0.01;
@@ -117,7 +117,7 @@ ConeGeometry vessel(double half_angle_deg, int nr) {
 /// The fixed bed: ring-lattice sites per cell of the bed rows (see the header); the
 /// particle diameter of each cell (0: no particles) goes to `cell_diameter`.
 dem::ParticleStore fill_cone(const fluid::StaggeredGrid& g, const fluid::GeometryMask& mask,
-                             std::vector<double>& cell_diameter) {
+                             double sector, std::vector<double>& cell_diameter) {
   dem::ParticleStore store;
   cell_diameter.assign(g.cell_count(), 0.0);
   for (int j = kPipeRows; j < kPipeRows + kBedRows; ++j)
@@ -129,9 +129,9 @@ dem::ParticleStore fill_cone(const fluid::StaggeredGrid& g, const fluid::Geometr
         for (int q = 0; q < 2; ++q) {
           const double r = g.x_face_position(i) + (q + 0.5) * 0.5 * g.dx();
           const double y = g.y_face_position(j) + (l + 0.5) * 0.5 * g.dy();
-          const int m = std::max(1, static_cast<int>(std::lround(kSector * r / kA)));
+          const int m = std::max(1, static_cast<int>(std::lround(sector * r / kA)));
           for (int k = 0; k < m; ++k) {
-            const double phi = (k + 0.5) * kSector / m + 0.5 * l * kSector / m;
+            const double phi = (k + 0.5) * sector / m + 0.5 * l * sector / m;
             sites.push_back({r * std::cos(phi), y, r * std::sin(phi)});
           }
         }
@@ -199,15 +199,16 @@ struct ConeRun {
 
 /// One vessel, steady gas at each velocity for each variant. `stress_factor` scales the
 /// viscosity of the gas's viscous stress (not of the drag laws).
-ConeRun run_cone(double half_angle_deg, int nr, const std::vector<double>& velocities,
-                 const std::vector<Variant>& variants, double stress_factor) {
+ConeRun run_cone(double half_angle_deg, int nr, double sector,
+                 const std::vector<double>& velocities, const std::vector<Variant>& variants,
+                 double stress_factor) {
   const ConeGeometry cone = vessel(half_angle_deg, nr);
   const coupling::ConeGasDomain dom =
       coupling::cone_gas_domain(cone, nr, kPipeRows + kBedRows + kFreeRows, kPipeRows * kCell);
   const fluid::StaggeredGrid grid(dom.grid);
   const fluid::GeometryMask mask = fluid::profile_mask(grid, dom.wall);
   std::vector<double> cell_diameter;
-  const dem::ParticleStore store = fill_cone(grid, mask, cell_diameter);
+  const dem::ParticleStore store = fill_cone(grid, mask, sector, cell_diameter);
   const int ny = grid.ny(), nx = grid.nx();
   const double dy = grid.dy();
   ConeRun out;
@@ -246,7 +247,7 @@ ConeRun run_cone(double half_angle_deg, int nr, const std::vector<double>& veloc
       cs.gidaspow.drag_scale = v.xi;
       cs.pressure_force = coupling::ParticlePressureForce::resolved_gradient;
       cs.kernel = coupling::MappingKernel::cell_centre;
-      cs.voidage = {3, kSector, coupling::Voidage2DTo3D::hoomans, 0.1};
+      cs.voidage = {3, sector, coupling::Voidage2DTo3D::hoomans, 0.1};
       coupling::CfdDemCoupler cpl(gas, mask, dem, cs);
       const fluid::SimpleReport rep = cpl.steady_fixed_bed();
       if (!rep.converged)
@@ -318,7 +319,7 @@ ConeRun run_cone(double half_angle_deg, int nr, const std::vector<double>& veloc
         }
       }
       const auto& bal = cpl.balance();
-      const double fy = bal.total_particle_force().y() / kSector;  // per radian
+      const double fy = bal.total_particle_force().y() / sector;  // per radian
       w.balance = std::max(w.balance, rel_error(fy, inlet_term - wall));
       w.wall_share = std::max(w.wall_share, -wall / inlet_term);
       w.wall_geo = std::max(w.wall_geo, std::abs(wall_geo - wall) / std::abs(wall));
@@ -362,9 +363,11 @@ results::CaseResult run(const Context&) {
       "exchange equal and opposite. Reported: the same with the gas's full viscous stress, and "
       "the reference's radial-spreading error in a 15 deg cone.";
   const std::vector<Variant> variants{kErgun, kGidaspow};
-  const ConeRun main = run_cone(kHalfAngleDeg, kNr, {0.05, 0.2, 0.5, 1.0}, variants, kStressFactor);
-  const ConeRun full_mu = run_cone(kHalfAngleDeg, kNr, {0.2}, {kErgun}, 1.0);
-  const ConeRun wide = run_cone(15.0, 19, {0.2}, {kErgun}, kStressFactor);
+  const ConeRun main =
+      run_cone(kHalfAngleDeg, kNr, kFullCone, {0.05, 0.2, 0.5, 1.0}, variants, kStressFactor);
+  const ConeRun sector = run_cone(kHalfAngleDeg, kNr, kSector60, {0.2}, {kErgun}, kStressFactor);
+  const ConeRun full_mu = run_cone(kHalfAngleDeg, kNr, kFullCone, {0.2}, {kErgun}, 1.0);
+  const ConeRun wide = run_cone(15.0, 19, kFullCone, {0.2}, {kErgun}, kStressFactor);
   r.metrics.push_back(info("particles", static_cast<double>(main.particles), "1",
                            "fixed spheres filling the 3 deg cone to h0 (full cone)"));
   r.metrics.push_back(info("inlet_radius", main.inlet_radius, "m", "R_i of the 3 deg cone"));
@@ -403,6 +406,19 @@ results::CaseResult run(const Context&) {
                              "dP between the probes against Ergun at the bed's mean voidage over "
                              "the exact cone cross-section (cut-cell voidages not accounted for)"));
   }
+  r.metrics.push_back(at_most("ergun_error_sector60", sector.worst[0].ergun, 0.02, "1",
+                              "60 deg sector (Theta = pi/3, its own ring lattice), Ergun, U = 0.2 "
+                              "m/s: as ergun_error_ergun"));
+  r.metrics.push_back(at_most("force_balance_sector60", sector.worst[0].balance, 1e-6, "1",
+                              "60 deg sector: as force_balance_ergun"));
+  r.metrics.push_back(at_most("exchange_equal_opposite_sector60", sector.worst[0].exchange, 1e-12,
+                              "1", "60 deg sector: as exchange_equal_opposite_ergun"));
+  r.metrics.push_back(info("dp_sector60_over_full_cone", sector.dp_rows[0][1] / main.dp_rows[1][1],
+                           "1",
+                           "dP between the probes at U = 0.2 m/s, 60 deg sector / full cone (the "
+                           "lattices differ near the axis)"));
+  r.metrics.push_back(info("particles_sector60", static_cast<double>(sector.particles), "1",
+                           "fixed spheres of the 60 deg sector"));
   r.metrics.push_back(info("force_balance_full_viscous_stress", full_mu.worst[0].balance, "1",
                            "Ergun, U = 0.2 m/s, gas viscous stress at the full air viscosity: "
                            "the stress on the cut cells' closed faces enters the balance"));
