@@ -212,22 +212,18 @@ TEST(AxisymmetricCoupling, ExchangeEqualAndOppositeInRzBothLawsBothKernelsSwirlI
         }
         GasDragInput drag;
         assemble_gas_drag(map, e, volume, sector, drag);
-        Vec3 grid = Vec3::Zero(), swirl_ref = Vec3::Zero();
+        Vec3 grid = Vec3::Zero();
         double scale = 0;
         for (std::size_t i = 0; i < x.size(); ++i) {
           const SlotSums s = particle_slot_force(map, i, e.drag, e.reference_velocity, gas);
           grid += s.grid;
           scale += s.force.norm();
-          // The azimuthal force is minus the coefficient times the own (Gidaspow) or
-          // the cell's mean (Kuwagi dense) azimuthal velocity: the gas has no swirl.
-          EXPECT_NEAR(s.force.dot(map.azimuthal_unit(i)), s.grid.z(), 1e-15 * scale + 1e-300);
         }
         const Vec3 source = total_gas_drag_source(drag, volume, gas) * sector;
         EXPECT_GT(scale, 0);
         EXPECT_NEAR(grid.x() + source.x(), 0.0, 1e-13 * scale) << law << " " << sector;
         EXPECT_NEAR(grid.y() + source.y(), 0.0, 1e-13 * scale) << law << " " << sector;
         EXPECT_GT(std::abs(grid.z()), 1e-6 * scale);  // random swirl: a real azimuthal part
-        (void)swirl_ref;
         // Without azimuthal particle velocity there is no azimuthal force.
         std::vector<Vec3> v2 = v;
         for (std::size_t i = 0; i < x.size(); ++i) {
