@@ -30,6 +30,8 @@ ParticlePressureForce particle_pressure_force_from_string(const std::string& s,
 
 void validate(const CouplerSettings& s) {
   if (s.dem_substeps < 1) throw InputError("coupling: dem_substeps must be >= 1");
+  if (!(std::isfinite(s.coarse_graining) && s.coarse_graining >= 1))
+    throw InputError("coupling: coarse_graining must be a factor >= 1");
   validate(s.voidage);
   if (s.law == DragLaw::kuwagi) {
     validate(s.kuwagi);
@@ -82,10 +84,11 @@ void CfdDemCoupler::compute_coefficients() {
   const bool k30 = settings_.pressure_force == ParticlePressureForce::k30_effective_buoyancy;
   if (settings_.law == DragLaw::kuwagi)
     kuwagi_particle_coefficients(map_, voidage_, fluid_volume_, cells_, p.velocity, p.radius,
-                                 settings_.voidage.depth, settings_.kuwagi, k30, entries_);
+                                 settings_.voidage.depth, settings_.kuwagi, k30, entries_,
+                                 settings_.coarse_graining);
   else
     gidaspow_particle_coefficients(map_, voidage_, fluid_volume_, cells_, p.velocity, p.radius,
-                                   settings_.gidaspow, entries_);
+                                   settings_.gidaspow, entries_, settings_.coarse_graining);
   assemble_gas_drag(map_, entries_, fluid_volume_, settings_.voidage.depth, drag_);
   gas_->set_drag(drag_.beta, drag_.particle_velocity[0], drag_.particle_velocity[1]);
 }

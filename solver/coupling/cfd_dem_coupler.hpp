@@ -49,6 +49,9 @@ struct CouplerSettings {
   ParticlePressureForce pressure_force = ParticlePressureForce::k30_effective_buoyancy;
   MappingKernel kernel = MappingKernel::cell_centre;
   VoidageSettings voidage;
+  /// l of coarse-grained parcels (docs/decisions.md): the drag laws take the real
+  /// diameter 2R/l; 1 = real particles.
+  double coarse_graining = 1.0;
 };
 
 /// Throws fbvv::InputError naming the bad setting (also the law's parameters; the

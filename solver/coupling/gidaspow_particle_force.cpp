@@ -7,11 +7,12 @@ void gidaspow_particle_coefficients(const ParticleCellMap& map, const VoidageFie
                                     const std::vector<double>& fluid_volume, const GasAtCells& gas,
                                     const std::vector<Vec3>& velocity,
                                     const std::vector<double>& radius, const GidaspowParams& params,
-                                    DragEntries& out) {
+                                    DragEntries& out, double coarse_graining) {
   const std::size_t n = map.particle_count();
   out.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double d = 2.0 * radius[i];
+    // A parcel: beta from the real diameter, over the parcel's volume (l^3 particles).
+    const double d = 2.0 * radius[i] / coarse_graining;
     const double vp = sphere_volume(radius[i]);
     for (int s = 0; s < max_cells_per_particle; ++s) {
       const int c = map.cell(i, s);

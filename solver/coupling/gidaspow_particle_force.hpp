@@ -23,6 +23,6 @@ void gidaspow_particle_coefficients(const ParticleCellMap& map, const VoidageFie
                                     const std::vector<double>& fluid_volume, const GasAtCells& gas,
                                     const std::vector<Vec3>& velocity,
                                     const std::vector<double>& radius, const GidaspowParams& params,
-                                    DragEntries& out);
+                                    DragEntries& out, double coarse_graining = 1.0);
 
 }  // namespace fbvv::coupling

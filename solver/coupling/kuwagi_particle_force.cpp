@@ -8,7 +8,7 @@ void kuwagi_particle_coefficients(const ParticleCellMap& map, const VoidageField
                                   const std::vector<Vec3>& velocity,
                                   const std::vector<double>& radius, double depth,
                                   const KuwagiDragParams& params, bool k30_buoyancy,
-                                  DragEntries& out) {
+                                  DragEntries& out, double coarse_graining) {
   const std::size_t n = map.particle_count();
   const int nc = static_cast<int>(fluid_volume.size());
   out.resize(n);
@@ -28,7 +28,11 @@ void kuwagi_particle_coefficients(const ParticleCellMap& map, const VoidageField
   for (int c = 0; c < nc; ++c)
     if (wsum[c] > 0) mean[c] /= wsum[c];
   for (std::size_t i = 0; i < n; ++i) {
-    const double d = 2.0 * radius[i];
+    // A parcel of l^3 particles: the correlations take the real diameter; the dense
+    // Ergun force is per volume (shared by the cell's parcels), the dilute Wen-Yu force
+    // per particle (x l^3).
+    const double d = 2.0 * radius[i] / coarse_graining;
+    const double particles_per_parcel = coarse_graining * coarse_graining * coarse_graining;
     const double vp = sphere_volume(radius[i]);
     for (int s = 0; s < max_cells_per_particle; ++s) {
       const int c = map.cell(i, s);
@@ -49,7 +53,8 @@ void kuwagi_particle_coefficients(const ParticleCellMap& map, const VoidageField
         out.reference_velocity[k] = vbar;
       } else {
         const Vec3 slip = map.in_gas_frame(u - velocity[i]);
-        out.drag[k] = kuwagi_dilute_particle_coefficient(eps, d, slip.norm(), params);
+        out.drag[k] =
+            particles_per_parcel * kuwagi_dilute_particle_coefficient(eps, d, slip.norm(), params);
         out.reference_velocity[k] = velocity[i];
       }
     }

@@ -33,6 +33,6 @@ void kuwagi_particle_coefficients(const ParticleCellMap& map, const VoidageField
                                   const std::vector<Vec3>& velocity,
                                   const std::vector<double>& radius, double depth,
                                   const KuwagiDragParams& params, bool k30_buoyancy,
-                                  DragEntries& out);
+                                  DragEntries& out, double coarse_graining = 1.0);
 
 }  // namespace fbvv::coupling

@@ -252,6 +252,27 @@ struct GasSettings {
   double probe_interval = 1e-3;  ///< [s] between rows of the Delta P(t) series, > 0
 };
 
+/// Which coarse-grained cohesion ([coarse_graining] cohesion): the parcels' attraction is
+/// l^2 times the real particles' (keeps the bulk tensile strength; the parcel Bond number
+/// is Bo_g / l) or l^3 times (keeps the parcel Bond number at Bo_g; the tensile strength
+/// grows as l). docs/decisions.md, "Coarse graining".
+enum class CoarseCohesion { tensile_strength, bond_number };
+
+/// Coarse graining ([coarse_graining]; docs/decisions.md, "Coarse graining"): each DEM
+/// parcel stands for l^3 real particles in a sphere l times their diameter. The loader
+/// scales the insertion's diameters by l (the case file gives the real ones) and the
+/// linear law's stiffnesses by l; the drag uses the real diameter d = D/l, and the
+/// cohesion is scaled as `cohesion` says.
+struct CoarseGraining {
+  double factor = 1.0;  ///< l >= 1
+  CoarseCohesion cohesion = CoarseCohesion::tensile_strength;
+  /// The cohesive force of a parcel pair over the real pair's at the same gap (l^2 or l^3).
+  double cohesion_factor() const {
+    return cohesion == CoarseCohesion::tensile_strength ? factor * factor
+                                                        : factor * factor * factor;
+  }
+};
+
 /// The conical vessel ([cone]; docs/case-format.md, "Cone"): its walls (distributor
 /// plane, frustum, cylinder, optional lid) are added to the DEM, and a coupled gas phase
 /// runs on an axisymmetric r-z grid masked to it.
@@ -282,6 +303,7 @@ struct Case {
   OutputSettings output;
   GasSettings gas;
   ConeVessel cone;
+  CoarseGraining coarse_graining;
 };
 
 }  // namespace fbvv::io

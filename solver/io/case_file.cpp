@@ -16,6 +16,7 @@
 #include "common/error.hpp"
 #include "results/results.hpp"
 #include "solver/io/case_validation.hpp"
+#include "solver/io/coarse_graining_section.hpp"
 #include "solver/io/cone_section.hpp"
 #include "solver/io/gas_section.hpp"
 #include "solver/io/size_distribution.hpp"
@@ -483,7 +484,11 @@ Case load(const std::string& text, const std::string& origin) {
   c.particles = read_particles(
       root.required_table("particles", "[[particles.list]] entries and/or [particles.random]"),
       c.domain, dim);
-  default_bond_reference_diameter(c);
+  default_bond_reference_diameter(c);  // from the real sizes, before coarse graining
+  if (auto cg = root.table("coarse_graining")) {
+    c.coarse_graining = read_coarse_graining(*cg);
+    apply_coarse_graining(c);
+  }
   if (auto out = root.table("output")) c.output = read_output(*out);
   if (auto gas = root.table("gas")) c.gas = read_gas(*gas, c);
   root.finish();

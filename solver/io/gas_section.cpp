@@ -185,7 +185,8 @@ GasSettings read_gas(TableReader t, const Case& c) {
     p.finish();
   }
   // Stability of the held particle forces over one gas step.
-  const double d = smallest_diameter(c);
+  // A coarse-grained parcel relaxes like its real particles (drag and mass both x l^3).
+  const double d = smallest_diameter(c) / c.coarse_graining.factor;
   const double dt_gas = c.simulation.time_step * g.dem_substeps;
   if (std::isfinite(d) && c.material.density > 0) {
     const double tau = dense_bed_relaxation_time(c.material.density, d, g.viscosity);

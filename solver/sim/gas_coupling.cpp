@@ -7,8 +7,8 @@
 #include <numbers>
 
 #include "common/error.hpp"
-#include "solver/coupling/drag_scale_factor.hpp"
 #include "solver/coupling/cone_gas_domain.hpp"
+#include "solver/coupling/drag_scale_factor.hpp"
 #include "solver/coupling/voidage_2d_to_3d.hpp"
 #include "solver/fluid/cut_wall_shear.hpp"
 #include "solver/fluid/geometry_mask.hpp"
@@ -150,6 +150,7 @@ CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas
   cs.voidage.depth = depth_;
   cs.voidage.conversion =
       coupling::voidage_conversion_from_string(g.voidage_conversion, "gas.voidage_conversion");
+  cs.coarse_graining = c.coarse_graining.factor;
   coupler_ = std::make_unique<coupling::CfdDemCoupler>(*gas_, *mask_, dem, cs);
   // With [cone] the probe references the distributor (the inlet face; the probe
   // extrapolates the pressure in the half cell next to it).
