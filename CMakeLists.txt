@@ -88,6 +88,7 @@ target_link_libraries(fbvv_laws INTERFACE fbvv_io fbvv_dem)
 fbvv_library(bench    DIR bench           DEPS fbvv_sim)
 # The coupled bench case reads the kuwagi2000 base case from validation/.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/bench/coupled_kuwagi.cpp
+                            ${CMAKE_SOURCE_DIR}/bench/bench_cases.cpp
                             PROPERTIES COMPILE_DEFINITIONS FBVV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Report and gate: results files in, figures/pages/verdicts out. No solver link.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "common/error.hpp"
@@ -115,6 +116,20 @@ BenchCase settled_2d() {
           [] { return bed_2d(false, 1.01, 0.0, 1); }, 20000, 20000};
 }
 
+/// The conical spouted bed's DEM (bench/cone_3d.toml: the conical example without its
+/// gas), poured and settled: 0.1 s at 2.5e-6 s lets the 5 cm pour land and rest.
+BenchCase cone_3d() {
+  return {"cone-3d",
+          "2400 coarse-grained TiO2 parcels (l = 40, Gaussian-type PSD, Hertz-Mindlin + van der "
+          "Waals at Bo_g = 25) settled in a 90 deg sector of the 30 deg cone "
+          "(examples/conical_spouted_bed.toml without gas)",
+          [] {
+            return io::load_case_file(std::filesystem::path(FBVV_SOURCE_DIR) / "bench" /
+                                      "cone_3d.toml");
+          },
+          40000, 5000};
+}
+
 }  // namespace
 
 std::vector<BenchCase> all_bench_cases() {
@@ -138,6 +153,7 @@ std::vector<BenchCase> all_bench_cases() {
                                   : std::string()),
                    [tiles] { return bed_3d(tiles); }, 30000,
                    std::size_t{tiles == 4 ? 2000u : 5000u}, tiles});
+  out.push_back(cone_3d());
   out.push_back(coupled_kuwagi_bench_case());
   for (auto& b : out) {
     auto make = b.make_config;
