@@ -243,6 +243,10 @@ struct GasSettings {
   std::string voidage_conversion = "hoomans";             ///< 2D: hoomans | layer
   double depth = 0;         ///< particle layer / slab thickness [m]; 0 = mean diameter (2D)
   int dem_substeps = 10;    ///< DEM steps per gas step, >= 1
+  /// The gas is switched on at this time [s] (0 <= start < end_time, whole DEM steps):
+  /// before it the particles settle alone (no drag), as a bed poured into still air
+  /// that has deaerated; the ramp and the Delta P series start with the gas.
+  double start_time = 0;
   int max_iterations = 50;  ///< SIMPLEC iterations per gas step, >= 1
   double tolerance = 1e-6;  ///< momentum and mass residuals, > 0
   GasInletSettings inlet;

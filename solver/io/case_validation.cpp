@@ -590,6 +590,7 @@ void validate_case_fields(const Case& c, const SourceMap* sources) {
   check_random_insertion(c, ck);
   check_periodic_extent(c, ck);
   check_stability(c, ck);
+  if (c.gas.enabled) ck.whole_steps(c.gas.start_time, "gas.start_time");
   if (c.gas.enabled) {  // Delta P(t) is sampled every probe interval
     const double rows = std::floor(c.simulation.end_time / c.gas.probe_interval) + 1;
     const double limit = static_cast<double>(results::max_series_rows);

@@ -161,6 +161,12 @@ GasSettings read_gas(TableReader t, const Case& c) {
   if (dim == 3 && c.domain.periodic[2] && g.depth > 0)
     t.fail("depth", "a 3D slab's depth is the domain's z extent; omit the key");
   g.dem_substeps = read_count(t, "dem_substeps", g.dem_substeps, 1, "DEM steps per gas step");
+  g.start_time = t.number("start_time").value_or(0.0);
+  if (!(g.start_time >= 0 && g.start_time < c.simulation.end_time))
+    t.fail("start_time", fmt::format("found {:.6g} s; allowed: 0 <= start_time < "
+                                     "simulation.end_time = {:.6g} s (the particles settle "
+                                     "without gas until then)",
+                                     g.start_time, c.simulation.end_time));
   g.max_iterations =
       read_count(t, "max_iterations", g.max_iterations, 1, "SIMPLEC iterations per gas step");
   g.tolerance = positive(t, "tolerance", t.number("tolerance").value_or(g.tolerance),

@@ -102,8 +102,8 @@ void CoupledGasRecorder::add_results(results::CaseResult& r) const {
   // The ramp may end before its last level (end_time): extract only from full branches.
   // Complete once the run reached the ramp's end to within half a gas step (an end_time
   // equal to the ramp length is complete; time is step x dt, exact to rounding).
-  const bool complete =
-      gas_.coupler().time() >= ramp->total_duration() - 0.5 * gas_.gas_time_step();
+  const bool complete = gas_.coupler().time() - gas_.start_time() >=
+                        ramp->total_duration() - 0.5 * gas_.gas_time_step();
   if (!complete) {
     r.metrics.push_back(
         info("ramp_complete", 0, "1", "end_time is shorter than the ramp: u_mf not extracted"));

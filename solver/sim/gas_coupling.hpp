@@ -47,6 +47,8 @@ class CoupledGas {
   /// Slab or layer thickness [m], or the sector angle [rad] with [cone].
   double depth() const { return depth_; }
   bool cone() const { return cone_; }
+  /// Time the gas was switched on (the ramp's and the probe's zero) [s].
+  double start_time() const { return start_time_; }
   const coupling::CfdDemCoupler& coupler() const { return *coupler_; }
   const fluid::GasSolver& gas_solver() const { return *gas_; }
   const fluid::StaggeredGrid& grid() const { return *grid_; }

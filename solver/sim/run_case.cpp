@@ -277,8 +277,12 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
   std::size_t done = 0;
   try {
     record();
-    if (c.gas.enabled) gas = std::make_unique<CoupledGasRecorder>(c, sys);
+    // The gas starts at gas.start_time (the particles settle alone until then).
+    const auto gas_start = static_cast<std::size_t>(
+        std::llround(c.gas.start_time / c.simulation.time_step));
     while (done < n_steps) {
+      if (c.gas.enabled && !gas && done >= gas_start)
+        gas = std::make_unique<CoupledGasRecorder>(c, sys);
       // One gas step advances dem_substeps DEM steps (the last one may overshoot end_time
       // by less than a gas step, said in the run's metrics); without gas, one DEM step.
       const std::size_t before = done;

@@ -206,3 +206,26 @@ TEST(GasSection, RelaxationTimeIsTheErgunViscousOne) {
 
 }  // namespace
 }  // namespace fbvv::io::testing
+
+namespace fbvv::io::testing {
+namespace {
+
+TEST(GasSection, StartTimeLetsTheBedSettleFirst) {
+  const std::string tables = replace_line(kGasTables, "dem_substeps = 20",
+                                          "dem_substeps = 20\nstart_time = 4e-4");
+  EXPECT_DOUBLE_EQ(load_case_string(with_gas(tables), "case.toml").gas.start_time, 4e-4);
+  EXPECT_DOUBLE_EQ(load_case_string(with_gas(), "case.toml").gas.start_time, 0.0);
+  for (const char* bad : {"start_time = -1e-4", "start_time = 1e-3", "start_time = nan"}) {
+    const std::string msg =
+        load_error(with_gas(replace_line(kGasTables, "dem_substeps = 20",
+                                         std::string("dem_substeps = 20\n") + bad)));
+    EXPECT_THAT(msg, HasSubstr("gas.start_time")) << bad;
+  }
+  // A whole number of DEM steps.
+  const std::string frac = replace_line(kGasTables, "dem_substeps = 20",
+                                        "dem_substeps = 20\nstart_time = 4.5e-6");
+  EXPECT_THAT(load_error(with_gas(frac)), HasSubstr("whole number of time steps"));
+}
+
+}  // namespace
+}  // namespace fbvv::io::testing

@@ -185,3 +185,26 @@ TEST(GasCoupling, DragScaleFromABondNumberOutsideFig2IsRefused) {
 
 }  // namespace
 }  // namespace fbvv::sim
+
+namespace fbvv::sim {
+namespace {
+
+TEST(GasCoupling, GasStartsAtItsStartTimeAndTheRampWithIt) {
+  // The gas switched on at 4 ms: the Delta P series begins then, the steps before it are
+  // single DEM steps, and a ramp that starts with the gas is complete at end_time.
+  const std::string ramp =
+      "[gas.ramp]\nlevels = [0.05, 0.1, 0.2, 0.3]\nsettling_time = 1e-3\nwindow = 1e-3\n";
+  std::string text = lattice_case(3, ramp);
+  text.replace(text.find("end_time = 0.02"), 15, "end_time = 0.018");  // 4 ms + 7 levels
+  text.replace(text.find("dem_substeps = 10"), 17, "dem_substeps = 10\nstart_time = 4e-3");
+  const auto r = run(text, "start");
+  EXPECT_EQ(metric(r, "steps"), 1800.0);  // 400 DEM steps alone, then 140 gas steps of 10
+  const results::Series* dp = series(r, "pressure_drop");
+  ASSERT_NE(dp, nullptr);
+  EXPECT_GE(dp->rows.front()[0], 4e-3 - 1e-12);
+  EXPECT_TRUE(series(r, "ramp_curve") != nullptr);
+  for (const auto& m : r.metrics) EXPECT_NE(m.name, "ramp_complete") << "the ramp is complete";
+}
+
+}  // namespace
+}  // namespace fbvv::sim
