@@ -46,6 +46,7 @@
 #include "solver/coupling/cfd_dem_coupler.hpp"
 #include "solver/coupling/pressure_drop_probe.hpp"
 #include "verification/common/coupled_bed.hpp"
+#include "verification/common/parallel_cells.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/registry.hpp"
 
@@ -161,24 +162,13 @@ void planar(results::CaseResult& r, results::Series& curve) {
 
 /// Pressure gradient of one row carrying flux q (per metre depth) through cells in parallel.
 double row_gradient(const std::vector<double>& width, const std::vector<double>& eps, double q) {
-  auto flux = [&](double G) {
-    double s = 0;
-    for (std::size_t i = 0; i < width.size(); ++i) {
-      if (width[i] <= 0) continue;
-      const double e = eps[i];
-      const double A = 150 * (1 - e) * (1 - e) * kMu / (e * e * e * kD * kD);
-      const double B = 1.75 * (1 - e) * kRho / (e * e * e * kD);
-      s += width[i] * (-A + std::sqrt(A * A + 4 * B * G)) / (2 * B);
-    }
-    return s;
-  };
-  double lo = 0, hi = 1;
-  while (flux(hi) < q) hi *= 2;
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (flux(mid) < q ? lo : hi) = mid;
+  std::vector<ErgunCell> cells(width.size());
+  for (std::size_t i = 0; i < width.size(); ++i) {
+    const double e = eps[i];
+    cells[i] = {width[i], 150 * (1 - e) * (1 - e) * kMu / (e * e * e * kD * kD),
+                1.75 * (1 - e) * kRho / (e * e * e * kD)};
   }
-  return 0.5 * (lo + hi);
+  return parallel_cells_gradient(cells, q);
 }
 
 void wedge(results::CaseResult& r) {

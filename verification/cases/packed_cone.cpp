@@ -75,6 +75,7 @@
 #include "solver/fluid/cut_wall_shear.hpp"
 #include "solver/fluid/geometry_mask.hpp"
 #include "verification/common/coupled_bed.hpp"
+#include "verification/common/parallel_cells.hpp"
 #include "verification/metric_helpers.hpp"
 #include "verification/registry.hpp"
 
@@ -164,23 +165,12 @@ void ergun_coefficients(double e, double d, const Variant& v, double& a, double&
 /// Pressure gradient of one row carrying flux q through its cells in parallel.
 double row_gradient(const std::vector<double>& area, const std::vector<double>& eps,
                     const std::vector<double>& diameter, double q, const Variant& v) {
-  auto flux = [&](double G) {
-    double s = 0;
-    for (std::size_t i = 0; i < area.size(); ++i) {
-      if (!(area[i] > 0)) continue;
-      double a, b;
-      ergun_coefficients(eps[i], diameter[i], v, a, b);
-      s += area[i] * 2 * G / (a + std::sqrt(a * a + 4 * b * G));  // the root of a U + b U^2 = G
-    }
-    return s;
-  };
-  double lo = 0, hi = 1;
-  while (flux(hi) < q) hi *= 2;
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (flux(mid) < q ? lo : hi) = mid;
+  std::vector<ErgunCell> cells(area.size());
+  for (std::size_t i = 0; i < area.size(); ++i) {
+    cells[i].area = area[i];
+    if (area[i] > 0) ergun_coefficients(eps[i], diameter[i], v, cells[i].a, cells[i].b);
   }
-  return 0.5 * (lo + hi);
+  return parallel_cells_gradient(cells, q);
 }
 
 struct Worst {
