@@ -120,7 +120,7 @@ BenchCase settled_2d() {
 /// gas), poured and settled: 0.1 s at 2.5e-6 s lets the 5 cm pour land and rest.
 BenchCase cone_3d() {
   return {"cone-3d",
-          "2400 coarse-grained TiO2 parcels (l = 40, Gaussian-type PSD, Hertz-Mindlin + van der "
+          "1950 coarse-grained TiO2 parcels (l = 40, Gaussian-type PSD, Hertz-Mindlin + van der "
           "Waals at Bo_g = 25) settled in a 90 deg sector of the 30 deg cone "
           "(examples/conical_spouted_bed.toml without gas)",
           [] {
