@@ -143,23 +143,34 @@ void add_agglomerate_results(const AgglomerateSnapshot& a, results::Series serie
 }
 
 /// The final bed as circles coloured by true agglomerate (Kuwagi Figs. 5-7), with the
-/// domain outline and, with a nozzle distributor, the nozzles on the bottom face.
+/// domain outline and, with a nozzle distributor, the nozzles on the bottom face. In a
+/// [cone] the side view: each particle at its distance from the axis (r-y plane, every
+/// azimuth of the sector folded onto one), with the vessel's meridian.
 void add_bed_snapshot(const io::Case& c, const io::ParticleSnapshot& p,
                       const AgglomerateSnapshot& a, results::CaseResult& r) {
   const std::vector<int> label = true_agglomerate_labels(a);
-  results::Series bed{"bed_snapshot", {"x [m]", "y [m]", "r [m]", "true_agglomerate [1]"}, {}};
-  for (std::size_t i = 0; i < p.position.size(); ++i)
-    bed.rows.push_back({p.position[i].x(), p.position[i].y(), p.radius[i],
+  const bool cone = c.cone.enabled;
+  const std::string hx = cone ? "distance from the axis [m]" : "x [m]";
+  results::Series bed{"bed_snapshot", {hx, "y [m]", "r [m]", "true_agglomerate [1]"}, {}};
+  for (std::size_t i = 0; i < p.position.size(); ++i) {
+    const Vec3& x = p.position[i];
+    bed.rows.push_back({cone ? std::hypot(x.x(), x.z()) : x.x(), x.y(), p.radius[i],
                         i < label.size() ? static_cast<double>(label[i]) : -1.0});
+  }
   const Vec3 lo = c.domain.min, hi = c.domain.max;
   results::Series outline{
       "domain_outline",
-      {"x [m]", "y [m]"},
+      {hx, "y [m]"},
       {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}, {lo.x(), lo.y()}}};
+  if (cone) {  // the axis, the distributor, the cone and the column wall, the top
+    const ConeGeometry& g = c.cone.geometry;
+    const double y0 = g.base_height, yc = y0 + g.cone_height(), yt = y0 + g.column_height;
+    outline.rows = {{0, yt}, {0, y0}, {g.inlet_radius, y0}, {g.top_radius, yc}, {g.top_radius, yt}};
+  }
   std::vector<results::PlotLine> lines = {
-      {"bed_snapshot", "x [m]", "y [m]", "particles (colour: true agglomerate; grey: none)",
-       "circles", "r [m]", "true_agglomerate [1]"},
-      {"domain_outline", "x [m]", "y [m]", "walls", "lines"}};
+      {"bed_snapshot", hx, "y [m]", "particles (colour: true agglomerate; grey: none)", "circles",
+       "r [m]", "true_agglomerate [1]"},
+      {"domain_outline", hx, "y [m]", cone ? "vessel" : "walls", "lines"}};
   r.series.push_back(std::move(bed));
   r.series.push_back(std::move(outline));
   if (c.gas.enabled && !c.gas.inlet.nozzle_cells.empty()) {
@@ -173,8 +184,10 @@ void add_bed_snapshot(const io::Case& c, const io::ParticleSnapshot& p,
     r.series.push_back(std::move(noz));
     lines.push_back({"nozzles", "x [m]", "y [m]", "nozzles", "lines"});
   }
-  r.plots.push_back({"bed_snapshot", fmt::format("Bed at t = {:.3g} s, true agglomerates", a.time),
-                     "x [m]", "y [m]", false, false, std::move(lines)});
+  r.plots.push_back({"bed_snapshot",
+                     fmt::format("Bed at t = {:.3g} s, true agglomerates{}", a.time,
+                                 cone ? " (side view: distance from the axis)" : ""),
+                     hx, "y [m]", false, false, std::move(lines)});
 }
 
 /// Particles removed at the domain's outlet faces: count, mass and one row per removal.
@@ -278,8 +291,8 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
   try {
     record();
     // The gas starts at gas.start_time (the particles settle alone until then).
-    const auto gas_start = static_cast<std::size_t>(
-        std::llround(c.gas.start_time / c.simulation.time_step));
+    const auto gas_start =
+        static_cast<std::size_t>(std::llround(c.gas.start_time / c.simulation.time_step));
     while (done < n_steps) {
       if (c.gas.enabled && !gas && done >= gas_start)
         gas = std::make_unique<CoupledGasRecorder>(c, sys);
