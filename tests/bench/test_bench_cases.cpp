@@ -97,5 +97,23 @@ TEST(BenchCases, Settled3dLiesBetweenRandomCloseAndSimpleCubicPacking) {
   EXPECT_LT(b.bed_height, cubic + kD);
 }
 
+TEST(BenchCases, Cone3dIsTheConicalExamplesBedInsideItsVessel) {
+  // The deck is the example's DEM: the same parcels, law and vessel; every inserted
+  // parcel lies wholly inside the cone's walls (the settled bed is timed, not tested:
+  // its 40000 settling steps belong to the benchmark).
+  const BenchCase& c = bench_case("cone-3d");
+  const io::Case cfg = c.make_config();
+  EXPECT_TRUE(cfg.cone.enabled);
+  EXPECT_EQ(cfg.contact.model, "hertz_mindlin");
+  EXPECT_DOUBLE_EQ(cfg.coarse_graining.factor, 40.0);
+  const dem::DemSystem sys = prepare_bench_system({c.name, c.description, c.make_config, 0, 0},
+                                                  kThreads);  // inserted, not settled
+  const auto& p = sys.particles();
+  ASSERT_EQ(p.size(), cfg.particles.random->count);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (const auto& w : cfg.walls)
+      ASSERT_GE(w.distance(p.position[i]), p.radius[i] * (1 - 1e-12)) << w.name << " " << i;
+}
+
 }  // namespace
 }  // namespace fbvv::bench
