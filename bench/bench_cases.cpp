@@ -117,7 +117,8 @@ BenchCase settled_2d() {
 }
 
 /// The conical spouted bed's DEM (bench/cone_3d.toml: the conical example without its
-/// gas), poured and settled: 0.1 s at 2.5e-6 s lets the 5 cm pour land and rest.
+/// gas), poured and settled: 0.3 s at 2.5e-6 s (the example's settling before its gas)
+/// lets the 8 cm pour land and come to rest.
 BenchCase cone_3d() {
   return {"cone-3d",
           "1950 coarse-grained TiO2 parcels (l = 40, Gaussian-type PSD, Hertz-Mindlin + van der "
@@ -127,7 +128,7 @@ BenchCase cone_3d() {
             return io::load_case_file(std::filesystem::path(FBVV_SOURCE_DIR) / "bench" /
                                       "cone_3d.toml");
           },
-          40000, 5000};
+          120000, 5000};
 }
 
 }  // namespace

@@ -100,7 +100,7 @@ TEST(BenchCases, Settled3dLiesBetweenRandomCloseAndSimpleCubicPacking) {
 TEST(BenchCases, Cone3dIsTheConicalExamplesBedInsideItsVessel) {
   // The deck is the example's DEM: the same parcels, law and vessel; every inserted
   // parcel lies wholly inside the cone's walls (the settled bed is timed, not tested:
-  // its 40000 settling steps belong to the benchmark).
+  // its 120000 settling steps belong to the benchmark).
   const BenchCase& c = bench_case("cone-3d");
   const io::Case cfg = c.make_config();
   EXPECT_TRUE(cfg.cone.enabled);
