@@ -77,6 +77,28 @@ void check_cone_case(const io::Case& c) {
                     y0, y0, y1));
 }
 
+/// With cell-centre mapping a particle puts its whole volume into the cell holding its
+/// centre; the axis column's cells are the smallest of an r-z grid (Theta dr^2 dz / 2), and
+/// a particle larger than half of one would clamp the voidage there and blow the gas up.
+void check_axis_cells(const io::Case& c, const dem::DemSystem& dem) {
+  if (c.gas.mapping != "cell_centre") return;
+  const auto& p = dem.particles();
+  double r_max = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) r_max = std::max(r_max, p.radius[i]);
+  const ConeGeometry& g = c.cone.geometry;
+  const double dr = g.top_radius / c.gas.cells_x, dz = g.column_height / c.gas.cells_y;
+  const double theta = c.cone.sector_angle_deg * std::numbers::pi / 180;
+  const double axis_cell = 0.5 * theta * dr * dr * dz;
+  const double v_max = 4.0 / 3.0 * std::numbers::pi * r_max * r_max * r_max;
+  if (v_max > 0.5 * axis_cell)
+    throw InputError(fmt::format(
+        "gas.mapping: \"cell_centre\" with particles of up to {:.3g} m^3 ({:.3g} m radius) "
+        "and gas cells next to the axis of {:.3g} m^3 (the sector's share of a {:.3g} m x "
+        "{:.3g} m cell): a particle there would fill more than half of its cell and clamp the "
+        "voidage; use mapping = \"cloud_in_cell\" or fewer radial cells (gas.cells)",
+        v_max, r_max, axis_cell, dr, dz));
+}
+
 }  // namespace
 
 CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas) {
@@ -86,6 +108,7 @@ CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas
   fluid::CutWallShear shear;
   if (cone_) {
     check_cone_case(c);
+    check_axis_cells(c, dem);
     const coupling::ConeGasDomain dom =
         coupling::cone_gas_domain(c.cone.geometry, g.cells_x, g.cells_y);
     grid_ = std::make_unique<fluid::StaggeredGrid>(dom.grid);

@@ -165,10 +165,31 @@ TEST(GasCouplingCone, RefusesWhatAConeCaseCannotHave) {
   }
 }
 
+TEST(GasCouplingCone, ParticlesTooLargeForTheAxisCellsAreRefusedWithCellCentreMapping) {
+  // The axis cells hold pi x (1 mm)^2 x 1 mm = 3.1e-9 m^3; a 1.6 mm sphere (2.1e-9 m^3)
+  // is more than half of that: with cell-centre mapping it would clamp the voidage.
+  io::Case c = cone_case();
+  for (auto& p : c.particles.list) p.radius = 0.8e-3;
+  dem::DemSystem dem = build_dem_system(c);
+  try {
+    CoupledGas gas(c, dem);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gas.mapping"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cloud_in_cell"), std::string::npos) << e.what();
+  }
+  c.gas.mapping = "cloud_in_cell";  // spreads the particle: accepted
+  dem::DemSystem dem2 = build_dem_system(c);
+  EXPECT_NO_THROW(CoupledGas(c, dem2));
+}
+
 TEST(GasCouplingCone, SectorAngleIsTheCouplingDepth) {
   io::Case c = cone_case();
   c.cone.sector_angle_deg = 90;
   c.domain.min = Vec3(0.0, 0.0, 0.0);  // the quarter x, z >= 0 holds the sector
+  // A quarter of the 1 mm axis cells is 7.9e-10 m^3, less than twice a 1 mm sphere:
+  // cell-centre mapping is refused there (see the test above); cloud-in-cell spreads it.
+  c.gas.mapping = "cloud_in_cell";
   c.particles.list.resize(3);
   for (int k = 0; k < 3; ++k) c.particles.list[k].position = Vec3(1.5e-3, (k + 0.5) * 1e-3, 1e-3);
   dem::DemSystem dem = build_dem_system(c);
