@@ -105,23 +105,25 @@ void CoupledGasRecorder::add_results(results::CaseResult& r) const {
   const bool complete = gas_.coupler().time() - gas_.start_time() >=
                         ramp->total_duration() - 0.5 * gas_.gas_time_step();
   if (!complete) {
-    r.metrics.push_back(
-        info("ramp_complete", 0, "1", "end_time is shorter than the ramp: u_mf not extracted"));
+    r.metrics.push_back(info("ramp_complete", 0, "1",
+                             "end_time is shorter than the ramp: no onset velocity extracted"));
     return;
   }
+  // A cone's bed spouts: the same extraction names u_ms (minimum spouting velocity).
+  const std::string u = gas_.cone() ? "u_ms" : "u_mf";
   try {
     const auto defl = analysis::extract_defluidization(down);
     const auto peak = analysis::extract_fluidization_peak(up);
-    r.metrics.push_back(info("u_mf_defluidization", defl.u_ms, "m/s",
+    r.metrics.push_back(info(u + "_defluidization", defl.u_ms, "m/s",
                              "defluidization branch: fixed-bed line meets the plateau (§5)"));
-    r.metrics.push_back(info("u_mf_fluidization_peak", peak.u_peak, "m/s",
+    r.metrics.push_back(info(u + "_fluidization_peak", peak.u_peak, "m/s",
                              "fluidization branch: velocity of the pressure peak"));
     r.metrics.push_back(info("plateau_over_weight", defl.plateau / wa, "1",
                              "defluidization plateau Delta P / (W / A)"));
   } catch (const InputError& e) {
     // A curve without a fixed-bed part or plateau: say so as a metric, do not fail the run.
     r.metrics.push_back(
-        info("u_mf_extracted", 0, "1", std::string("u_mf not extracted: ") + e.what()));
+        info(u + "_extracted", 0, "1", u + " not extracted: " + std::string(e.what())));
   }
 }
 
