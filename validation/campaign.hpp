@@ -7,9 +7,11 @@
 // campaign's analysis, registered in C++ with FBVV_VALIDATION_CAMPAIGN, turns the runs
 // into metrics against the paper with verdicts.
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,18 @@ struct CampaignTier {
   std::string id, description;
   io::TomlValue overrides;
   std::map<std::string, double> params;  ///< analysis parameters of the tier
+  /// The cases this tier runs (campaign.toml `cases`; empty: every case).
+  std::vector<std::string> cases;
+  /// Seeds (campaign.toml `seeds`): each case runs once per seed, as run
+  /// "<case>-s<seed>" with simulation.seed set; empty: one run per case, id = case id.
+  std::vector<std::int64_t> seeds;
+};
+
+/// One run of a tier: a case, with a seed or without.
+struct CampaignRun {
+  const CampaignCase* c = nullptr;
+  std::string id;  ///< "<case>" or "<case>-s<seed>": its results folder
+  std::optional<std::int64_t> seed;
 };
 
 struct CampaignDefinition {
@@ -36,6 +50,8 @@ struct CampaignDefinition {
   std::vector<CampaignCase> cases;
   std::vector<CampaignTier> tiers;
   const CampaignTier& tier(const std::string& id) const;  ///< InputError if unknown
+  /// The runs of a tier: its cases (in campaign order) times its seeds.
+  std::vector<CampaignRun> runs(const CampaignTier& tier) const;
 };
 
 /// Reads <folder>/campaign.toml (InputError naming the key and line).
@@ -43,7 +59,9 @@ CampaignDefinition load_campaign(const std::filesystem::path& folder);
 
 /// The case file of one case of one tier: the base case with the tier's, then the
 /// case's overrides applied; "name" is set to <campaign>-<tier>-<case>.
-std::string case_text(const CampaignDefinition& d, const CampaignTier& tier, const CampaignCase& c);
+/// With a seed, simulation.seed is set to it last.
+std::string case_text(const CampaignDefinition& d, const CampaignTier& tier, const CampaignCase& c,
+                      std::optional<std::int64_t> seed = std::nullopt);
 
 /// Sets `dotted_key` (e.g. "particles.random.count") in a TOML document, creating
 /// tables on the way; InputError if a non-table value lies on the path.
@@ -53,8 +71,10 @@ void set_dotted(io::TomlValue& doc, const std::string& dotted_key, const io::Tom
 struct AnalysisInput {
   const CampaignDefinition* campaign = nullptr;
   const CampaignTier* tier = nullptr;
-  std::map<std::string, results::CaseResult> runs;  ///< by case id
+  std::map<std::string, results::CaseResult> runs;  ///< by run id (= case id without seeds)
   std::map<std::string, std::filesystem::path> run_dirs;
+  /// Case id -> its run ids (one per seed of the tier; the case id alone without seeds).
+  std::map<std::string, std::vector<std::string>> case_runs;
   double param(const std::string& key) const;  ///< tier parameter; InputError if absent
 };
 
@@ -65,8 +85,8 @@ struct CampaignRunOptions {
   std::filesystem::path output;  ///< results root: <output>/<tier>/<case>/, .../campaign/
   bool progress = true;
   bool rerun = false;  ///< run every case again even if complete
-  /// Run only these case ids (empty: all). The analysis runs only once every case of
-  /// the tier is complete, so several processes can share a tier's cases.
+  /// Run only these case ids (every seed of each) or run ids (empty: all). The analysis runs only
+  /// once every case of the tier is complete, so several processes can share a tier's cases.
   std::vector<std::string> only_cases;
   /// Reuse a complete result of the same case text whatever build made it (its
   /// provenance still names that build); default: results of other builds run again.

@@ -11,6 +11,7 @@
 
 #include "results/atomic_dir.hpp"
 #include "results/metric_builders.hpp"
+#include "solver/analysis/cone_bed_packing.hpp"
 #include "solver/io/resource_estimate.hpp"
 #include "solver/io/vtk_writer.hpp"
 #include "solver/sim/agglomerate_snapshot.hpp"
@@ -205,6 +206,46 @@ void add_outlet_results(const dem::DemSystem& sys, results::CaseResult& r) {
   r.series.push_back(std::move(s));
 }
 
+/// The cone's bed before the gas starts (or at the end of a run without gas): height,
+/// voidage, bulk density (analysis/cone_bed_packing.hpp; docs/decisions.md, "The cone's
+/// initial bed"), beside S2's quoted bulk density. Slabs of half a mean diameter.
+void add_settled_bed_results(const io::Case& c, const dem::DemSystem& sys, results::CaseResult& r) {
+  const dem::ParticleStore& ps = sys.particles();
+  if (ps.size() == 0) return;
+  double mean_d = 0;
+  for (double R : ps.radius) mean_d += 2 * R;
+  mean_d /= static_cast<double>(ps.size());
+  const auto p = analysis::cone_bed_packing(c.cone.geometry, c.cone.sector_angle_deg / 360.0,
+                                            ps.position, ps.radius, ps.mass, 0.5 * mean_d);
+  const std::string when = c.gas.enabled ? "when the gas starts (gas.start_time)" : "at end_time";
+  r.metrics.push_back(
+      results::info("settled_bed_height", p.height, "m",
+                    "bed height above the distributor " + when +
+                        ": where the slab solid fraction falls to half the core's"));
+  r.metrics.push_back(results::info("settled_bed_voidage", p.voidage, "1",
+                                    "1 - solid volume / vessel volume to the bed height " + when));
+  r.metrics.push_back(results::info("settled_bulk_density", p.bulk_density, "kg/m^3",
+                                    "bed mass / vessel volume to the bed height " + when));
+  r.metrics.push_back(results::info("settled_core_solid_fraction", p.core_solid_fraction, "1",
+                                    "median slab solid fraction in the bed's core " + when));
+  r.metrics.push_back(
+      results::info("bed_mass", p.mass, "kg", "mass of the particles in the vessel " + when));
+  results::Series s{"settled_solid_fraction", {"y [m]", "solid_fraction [1]"}, {}};
+  for (std::size_t k = 0; k < p.slab_height.size(); ++k)
+    s.rows.push_back({p.slab_height[k], p.slab_solid_fraction[k]});
+  r.series.push_back(std::move(s));
+  r.plots.push_back(
+      {"settled_solid_fraction",
+       fmt::format("Solid fraction of the settled bed in horizontal slabs "
+                   "(bed height {:.4g} m, voidage {:.3f})",
+                   p.height, p.voidage),
+       "y [m]",
+       "solid fraction [1]",
+       false,
+       false,
+       {{"settled_solid_fraction", "y [m]", "solid_fraction [1]", "slabs", "linespoints"}}});
+}
+
 /// Rethrows the exception in flight; a ParticleDivergence gains the case keys that
 /// set the time step.
 [[noreturn]] void rethrow_with_case_keys(const io::Case& c) {
@@ -288,14 +329,17 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
   ProgressLine progress("fbvv run " + c.name, c.simulation.end_time, "s");
   std::unique_ptr<CoupledGasRecorder> gas;
   std::size_t done = 0;
+  results::CaseResult settled;  // the cone's bed before the gas starts
   try {
     record();
     // The gas starts at gas.start_time (the particles settle alone until then).
     const auto gas_start =
         static_cast<std::size_t>(std::llround(c.gas.start_time / c.simulation.time_step));
     while (done < n_steps) {
-      if (c.gas.enabled && !gas && done >= gas_start)
+      if (c.gas.enabled && !gas && done >= gas_start) {
+        if (c.cone.enabled) add_settled_bed_results(c, sys, settled);
         gas = std::make_unique<CoupledGasRecorder>(c, sys);
+      }
       // One gas step advances dem_substeps DEM steps (the last one may overshoot end_time
       // by less than a gas step, said in the run's metrics); without gas, one DEM step.
       const std::size_t before = done;
@@ -368,6 +412,10 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
     add_bed_snapshot(c, report_bed, report_aggl, r);
   }
   dem_outputs.add_results(r);
+  if (c.cone.enabled && !gas) add_settled_bed_results(c, sys, settled);
+  for (auto& m : settled.metrics) r.metrics.push_back(std::move(m));
+  for (auto& s : settled.series) r.series.push_back(std::move(s));
+  for (auto& p : settled.plots) r.plots.push_back(std::move(p));
   if (gas) gas->add_results(r);
   results::write_case_result(r, out_dir);
   if (agglomerates) {  // the report bed for ParaView, coloured by true agglomerate

@@ -139,6 +139,74 @@ TEST(Campaign, SelectedCasesRunAndTheAnalysisWaitsForAll) {
   fs::remove_all(dir);
 }
 
+TEST(Campaign, ATierRunsItsOwnCasesOncePerSeed) {
+  const fs::path dir = fs::temp_directory_path() / "fbvv-test-campaign-seeds";
+  fs::remove_all(dir);
+  auto d = tiny_campaign(dir / "def");
+  std::ofstream(dir / "def" / "campaign.toml", std::ios::app) << R"([[tier]]
+id = "seeded"
+description = "case b only, two seeds"
+cases = ["b"]
+seeds = [3, 4]
+)";
+  d = load_campaign(dir / "def");
+  const CampaignTier& t = d.tier("seeded");
+  const auto runs = d.runs(t);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].id, "b-s3");
+  EXPECT_EQ(runs[1].id, "b-s4");
+  // The tier's seed is set last: it wins over the case's own simulation.seed = 7.
+  const auto k = io::load_case_string(case_text(d, t, *runs[1].c, runs[1].seed), "b.toml");
+  EXPECT_EQ(k.simulation.seed, 4u);
+  EXPECT_EQ(k.name, "tiny-test-campaign-seeded-b-s4");
+  CampaignRunOptions o;
+  o.output = dir / "out";
+  o.progress = false;
+  o.only_cases = {"b-s3"};  // one run of a case
+  auto out = run_campaign(d, "seeded", o);
+  EXPECT_EQ(out.cases_run, 1);
+  EXPECT_EQ(out.pending, (std::vector<std::string>{"b-s4"}));
+  o.only_cases = {"b"};  // a case: every seed of it (b-s3 is complete)
+  out = run_campaign(d, "seeded", o);
+  EXPECT_EQ(out.cases_run, 1);
+  EXPECT_EQ(out.cases_skipped, 1);
+  EXPECT_TRUE(out.analysed());
+  EXPECT_EQ(out.result.metrics[0].value, 2.0);
+  EXPECT_FALSE(fs::exists(dir / "out" / "seeded" / "a"));
+  o.only_cases = {"a"};  // not a case of this tier
+  EXPECT_THROW(run_campaign(d, "seeded", o), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(Campaign, ATierNamingAnUnknownCaseOrABadSeedIsRefused) {
+  const fs::path dir = fs::temp_directory_path() / "fbvv-test-campaign-badtier";
+  fs::remove_all(dir);
+  tiny_campaign(dir);
+  const std::string base = [&] {
+    std::ifstream in(dir / "campaign.toml");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  for (const auto& [tier, what] : std::vector<std::pair<std::string, std::string>>{
+           {"cases = [\"zz\"]", "expected the id of a [[case]] (a, b)"},
+           {"cases = [\"a\", \"a\"]", "listed twice"},
+           {"cases = []", "at least one case id"},
+           {"seeds = [-1]", "integer seed >= 0"},
+           {"seeds = [1.5]", "integer seed >= 0"},
+           {"seeds = []", "non-empty array"}}) {
+    SCOPED_TRACE(tier);
+    std::ofstream(dir / "campaign.toml") << base << "[[tier]]\nid = \"bad\"\ndescription = \"d\"\n"
+                                         << tier << "\n";
+    try {
+      load_campaign(dir);
+      FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(what));
+      EXPECT_THAT(e.what(), HasSubstr("campaign.toml"));
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Campaign, MissingCampaignIsNamed) {
   try {
     load_campaign(kSource / "validation" / "no-such-campaign");
