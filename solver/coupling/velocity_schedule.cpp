@@ -52,32 +52,55 @@ bool VelocitySchedule::averaging(double t) const {
 }
 
 LevelAverager::LevelAverager(const VelocitySchedule& s)
-    : schedule_(&s), sum_(s.level_count(), 0.0), count_(s.level_count(), 0) {}
+    : schedule_(&s),
+      mean_(s.level_count(), 0.0),
+      m2_(s.level_count(), 0.0),
+      count_(s.level_count(), 0) {}
 
 void LevelAverager::add(double t, double value) {
   if (!schedule_->averaging(t)) return;
   const int k = schedule_->level_at(t);
-  sum_[k] += value;
   ++count_[k];
+  const double d = value - mean_[k];
+  mean_[k] += d / count_[k];
+  m2_[k] += d * (value - mean_[k]);
 }
 
 double LevelAverager::mean(int k) const {
-  return count_[k] > 0 ? sum_[k] / count_[k] : std::numeric_limits<double>::quiet_NaN();
+  return count_[k] > 0 ? mean_[k] : std::numeric_limits<double>::quiet_NaN();
+}
+
+double LevelAverager::stddev(int k) const {
+  return count_[k] > 1 ? std::sqrt(m2_[k] / (count_[k] - 1))
+                       : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<int> LevelAverager::branch_levels(RampBranch b) const {
+  std::vector<int> out;
+  for (int k = 0; k < schedule_->level_count(); ++k)
+    // The top level ends the up branch and starts the down branch: both carry it.
+    if (schedule_->level_branch(k) == b ||
+        (b == RampBranch::down && k + 1 < schedule_->level_count() &&
+         schedule_->level_branch(k + 1) == RampBranch::down &&
+         schedule_->level_branch(k) == RampBranch::up))
+      out.push_back(k);
+  return out;
 }
 
 void LevelAverager::branch(RampBranch b, std::vector<double>& velocity,
                            std::vector<double>& mean_out) const {
   velocity.clear();
   mean_out.clear();
-  for (int k = 0; k < schedule_->level_count(); ++k)
-    // The top level ends the up branch and starts the down branch: both carry it.
-    if (schedule_->level_branch(k) == b ||
-        (b == RampBranch::down && k + 1 < schedule_->level_count() &&
-         schedule_->level_branch(k + 1) == RampBranch::down &&
-         schedule_->level_branch(k) == RampBranch::up)) {
-      velocity.push_back(schedule_->level_velocity(k));
-      mean_out.push_back(mean(k));
-    }
+  for (int k : branch_levels(b)) {
+    velocity.push_back(schedule_->level_velocity(k));
+    mean_out.push_back(mean(k));
+  }
+}
+
+std::vector<double> LevelAverager::branch_stddev(RampBranch b) const {
+  std::vector<double> out;
+  for (int k : branch_levels(b)) out.push_back(stddev(k));
+  return out;
 }
 
 }  // namespace fbvv::coupling

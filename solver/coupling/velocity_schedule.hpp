@@ -51,13 +51,18 @@ class LevelAverager {
   void add(double t, double value);
   int samples(int level) const { return count_[level]; }
   double mean(int level) const;  ///< NaN without samples
+  /// Sample standard deviation within the level's window (NaN with fewer than 2 samples).
+  double stddev(int level) const;
   /// (velocity, mean) of the levels of one branch, in schedule order; the top level of
   /// a ramp belongs to both branches.
   void branch(RampBranch b, std::vector<double>& velocity, std::vector<double>& mean) const;
+  /// The same levels' standard deviations.
+  std::vector<double> branch_stddev(RampBranch b) const;
 
  private:
+  std::vector<int> branch_levels(RampBranch b) const;
   const VelocitySchedule* schedule_;
-  std::vector<double> sum_;
+  std::vector<double> mean_, m2_;  ///< Welford's running mean and sum of squared deviations
   std::vector<int> count_;
 };
 

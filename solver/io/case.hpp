@@ -238,6 +238,10 @@ struct GasSettings {
   /// gas.drag_scale = "from_bond_number": xi = coupling::drag_scale_factor(
   /// cohesion.bond_number) (S2 Fig. 2), evaluated when the coupling is built.
   bool drag_scale_from_bond_number = false;
+  /// gas.drag_scale_multiplier c > 0: the drag uses c xi (a calibration of the paper's xi,
+  /// e.g. for a packing denser than the paper's; docs/decisions.md, "The cone's initial
+  /// bed"). 1 = the paper's xi.
+  double drag_scale_multiplier = 1.0;
   std::string pressure_force = "k30_effective_buoyancy";  ///< | resolved_gradient | none
   std::string mapping = "cell_centre";                    ///< | cloud_in_cell
   std::string voidage_conversion = "hoomans";             ///< 2D: hoomans | layer

@@ -142,9 +142,14 @@ GasSettings read_gas(TableReader t, const Case& c) {
     if (!(g.shape_factor > 0 && g.shape_factor <= 1))
       t.fail("shape_factor", "allowed: the sphericity phi in (0, 1]");
     read_drag_scale(t, c, g);
+    g.drag_scale_multiplier =
+        positive(t, "drag_scale_multiplier",
+                 t.number("drag_scale_multiplier").value_or(g.drag_scale_multiplier),
+                 "the multiplier c of the drag scale factor (the drag uses c xi)");
   } else {
     t.forbid("shape_factor", "drag = \"kuwagi\" does not use it (Gidaspow's phi)");
     t.forbid("drag_scale", "drag = \"kuwagi\" does not use it (Gidaspow's xi)");
+    t.forbid("drag_scale_multiplier", "drag = \"kuwagi\" does not use it (it multiplies Gidaspow's xi)");
   }
   g.pressure_force =
       t.choice("pressure_force", {"k30_effective_buoyancy", "resolved_gradient", "none"},

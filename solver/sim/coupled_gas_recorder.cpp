@@ -5,6 +5,8 @@
 
 #include "common/error.hpp"
 #include "results/metric_builders.hpp"
+#include "solver/analysis/cone_bed_packing.hpp"
+#include "solver/analysis/ramp_hysteresis.hpp"
 #include "solver/analysis/ums_extraction.hpp"
 
 namespace fbvv::sim {
@@ -17,9 +19,33 @@ CoupledGasRecorder::CoupledGasRecorder(const io::Case& c, dem::DemSystem& dem)
               {"t [s]", "pressure_drop [Pa]", "inlet_velocity [m/s]", "weight_per_area [Pa]"},
               {}} {
   next_sample_ = gas_.coupler().time();
+  if (c.cone.enabled && gas_.ramp() != nullptr) {
+    dem_ = &dem;
+    cone_ = c.cone.geometry;
+    sector_fraction_ = c.cone.sector_angle_deg / 360.0;
+    level_bed_height_.assign(gas_.ramp()->level_count(), NAN);
+  }
+}
+
+double CoupledGasRecorder::bed_height() const {
+  const dem::ParticleStore& ps = dem_->particles();
+  double mean_d = 0;
+  for (double R : ps.radius) mean_d += 2 * R;
+  mean_d /= static_cast<double>(ps.size());
+  return analysis::cone_bed_packing(cone_, sector_fraction_, ps.position, ps.radius, ps.mass,
+                                    0.5 * mean_d)
+      .height;
 }
 
 void CoupledGasRecorder::step() {
+  // The bed height at the end of each ramp level: taken before the first step of the next.
+  if (dem_ != nullptr && dem_->particles().size() > 0) {
+    const int k = gas_.ramp()->level_at(gas_.coupler().time() - gas_.start_time());
+    if (k != level_) {
+      level_bed_height_[level_] = bed_height();
+      level_ = k;
+    }
+  }
   const auto report = gas_.step();
   ++steps_;
   iterations_ += report.iterations;
@@ -81,12 +107,32 @@ void CoupledGasRecorder::add_results(results::CaseResult& r) const {
   analysis::PressureCurve up, down;
   gas_.ramp_averages()->branch(coupling::RampBranch::up, up.velocity, up.pressure_drop);
   gas_.ramp_averages()->branch(coupling::RampBranch::down, down.velocity, down.pressure_drop);
-  results::Series curve{"ramp_curve", {"U [m/s]", "dP up [Pa]", "dP down [Pa]", "W/A [Pa]"}, {}};
+  const auto* avg = gas_.ramp_averages();
+  const std::vector<double> sd_up = avg->branch_stddev(coupling::RampBranch::up);
+  const std::vector<double> sd_down = avg->branch_stddev(coupling::RampBranch::down);
+  // The bed height at each level's end, by branch (the top level belongs to both).
+  std::vector<double> h_up, h_down;
+  if (!level_bed_height_.empty()) {
+    std::vector<double> hb = level_bed_height_;
+    if (std::isnan(hb.back()) && dem_->particles().size() > 0) hb.back() = bed_height();
+    const int n = static_cast<int>(hb.size()), top = (n - 1) / 2;
+    for (int k = 0; k <= top; ++k) h_up.push_back(hb[k]);
+    for (int k = top; k < n; ++k) h_down.push_back(hb[k]);
+  }
+  results::Series curve{"ramp_curve",
+                        {"U [m/s]", "dP up [Pa]", "dP down [Pa]", "W/A [Pa]", "sd up [Pa]",
+                         "sd down [Pa]", "bed height up [m]", "bed height down [m]"},
+                        {}};
   for (std::size_t k = 0; k < up.velocity.size(); ++k) {
-    double dn = NAN;  // the down branch at the same level velocity
+    double dn = NAN, sdn = NAN, hdn = NAN;  // the down branch at the same level velocity
     for (std::size_t m = 0; m < down.velocity.size(); ++m)
-      if (down.velocity[m] == up.velocity[k]) dn = down.pressure_drop[m];
-    curve.rows.push_back({up.velocity[k], up.pressure_drop[k], dn, wa});
+      if (down.velocity[m] == up.velocity[k]) {
+        dn = down.pressure_drop[m];
+        sdn = sd_down[m];
+        if (m < h_down.size()) hdn = h_down[m];
+      }
+    curve.rows.push_back({up.velocity[k], up.pressure_drop[k], dn, wa, sd_up[k], sdn,
+                          k < h_up.size() ? h_up[k] : NAN, hdn});
   }
   r.series.push_back(std::move(curve));
   r.plots.push_back(
@@ -120,10 +166,52 @@ void CoupledGasRecorder::add_results(results::CaseResult& r) const {
                              "fluidization branch: velocity of the pressure peak"));
     r.metrics.push_back(info("plateau_over_weight", defl.plateau / wa, "1",
                              "defluidization plateau Delta P / (W / A)"));
+    r.metrics.push_back(info("pressure_overshoot", analysis::pressure_overshoot(peak, defl), "1",
+                             "fluidization peak Delta P / defluidization plateau - 1"));
   } catch (const InputError& e) {
     // A curve without a fixed-bed part or plateau: say so as a metric, do not fail the run.
     r.metrics.push_back(
         info(u + "_extracted", 0, "1", u + " not extracted: " + std::string(e.what())));
+  }
+  add_ramp_hysteresis(up, down, sd_up, h_up, r);
+}
+
+/// Hysteresis area, bubbling onset and bed expansion of a complete ramp.
+void CoupledGasRecorder::add_ramp_hysteresis(const analysis::PressureCurve& up,
+                                             const analysis::PressureCurve& down,
+                                             const std::vector<double>& sd_up,
+                                             const std::vector<double>& h_up,
+                                             results::CaseResult& r) const {
+  using results::info;
+  const double wa = gas_.weight_per_area();
+  const double span = up.velocity.back() - up.velocity.front();
+  try {
+    const double area = analysis::hysteresis_area(up, down);
+    r.metrics.push_back(info("hysteresis_area", area, "Pa m/s",
+                             "integral of (dP up - dP down) du over the ramp's velocities"));
+    r.metrics.push_back(info("hysteresis_area_over_weight", area / (wa * span), "1",
+                             "hysteresis area / ((W / A) x the ramp's velocity span)"));
+  } catch (const InputError& e) {
+    r.metrics.push_back(info("hysteresis_extracted", 0, "1", e.what()));
+  }
+  // u_mb: the fluctuation reaches 5 % of W/A (docs/decisions.md, "u_mb").
+  std::vector<double> sd = sd_up;
+  bool finite = true;
+  for (double x : sd) finite = finite && std::isfinite(x);
+  if (finite) {
+    const auto umb = analysis::bubbling_onset(up.velocity, sd, 0.05 * wa);
+    r.metrics.push_back(info(gas_.cone() ? "u_mb" : "u_mb_fluctuation", umb ? *umb : NAN, "m/s",
+                             umb ? "fluidization branch: the level's Delta P standard deviation "
+                                   "reaches 5 % of W / A"
+                                 : "no level of the fluidization branch fluctuates by 5 % of W / A"));
+  }
+  if (!h_up.empty() && std::isfinite(h_up.front()) && h_up.front() > 0) {
+    double hmax = 0;
+    for (double h : h_up)
+      if (std::isfinite(h)) hmax = std::max(hmax, h);
+    r.metrics.push_back(info("bed_expansion_max", hmax / h_up.front(), "1",
+                             "largest bed height at a level's end on the fluidization branch / "
+                             "that at the first level's end"));
   }
 }
 

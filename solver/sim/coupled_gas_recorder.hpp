@@ -2,9 +2,13 @@
 // probe (physics.md §3.3; Kuwagi 2000 Fig. 4a), its mean and fluctuation over the second
 // half of the run against the bed weight per area, the gas solver's iteration counts,
 // and, with a [gas.ramp], the per-level (U, Delta P) curves of both branches and the
-// u_mf of physics.md §5 (solver/analysis/ums_extraction.hpp).
+// u_mf of physics.md §5 (solver/analysis/ums_extraction.hpp), the overshoot, the
+// hysteresis between the branches, the bubbling onset u_mb from the level fluctuations
+// (solver/analysis/ramp_hysteresis.hpp) and, in a cone, the bed height per level.
 #pragma once
 #include "results/results.hpp"
+#include "solver/analysis/ums_extraction.hpp"
+#include "solver/core/cone_geometry.hpp"
 #include "solver/sim/gas_coupling.hpp"
 
 namespace fbvv::sim {
@@ -19,6 +23,10 @@ class CoupledGasRecorder {
   void add_results(results::CaseResult& r) const;
 
  private:
+  double bed_height() const;  ///< analysis/cone_bed_packing of the particles now [m]
+  void add_ramp_hysteresis(const analysis::PressureCurve& up, const analysis::PressureCurve& down,
+                           const std::vector<double>& sd_up, const std::vector<double>& h_up,
+                           results::CaseResult& r) const;
   CoupledGas gas_;
   double end_time_;
   double probe_interval_;
@@ -27,6 +35,12 @@ class CoupledGasRecorder {
   std::vector<double> times_, dps_;  ///< every gas step (statistics)
   results::Series series_;           ///< sampled every probe_interval
   long iterations_ = 0, unconverged_ = 0, steps_ = 0;
+  // A cone's ramp: the bed height at the end of each level (its expansion).
+  const dem::DemSystem* dem_ = nullptr;
+  ConeGeometry cone_;
+  double sector_fraction_ = 1;
+  int level_ = 0;
+  std::vector<double> level_bed_height_;  ///< [m], NaN until the level ended
 };
 
 }  // namespace fbvv::sim

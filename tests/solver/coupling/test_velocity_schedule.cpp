@@ -48,6 +48,26 @@ TEST(VelocitySchedule, AveragerBranches) {
   EXPECT_EQ(m, (std::vector<double>{30, 20, 10}));
 }
 
+TEST(VelocitySchedule, AveragerFluctuationIsTheSampleStandardDeviation) {
+  const auto s = VelocitySchedule::stepped_ramp({1.0, 2.0}, 0.5, 0.5);
+  LevelAverager avg(s);
+  // In each window alternately mean - a and mean + a (a = the level velocity), 50
+  // samples: the sample standard deviation is a sqrt(50 / 49).
+  for (int k = 0; k < 300; ++k) {
+    const double t = (k + 0.5) * 0.01;
+    const double a = s.velocity(t);
+    avg.add(t, 1e3 + (k % 2 ? a : -a));
+  }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(avg.mean(k), 1e3, 1e-10);
+    EXPECT_NEAR(avg.stddev(k), s.level_velocity(k) * std::sqrt(50.0 / 49.0), 1e-9);
+  }
+  EXPECT_EQ(avg.branch_stddev(RampBranch::down).size(), 2u);  // the top level and 1.0
+  EXPECT_NEAR(avg.branch_stddev(RampBranch::down)[1], std::sqrt(50.0 / 49.0), 1e-9);
+  LevelAverager empty(s);
+  EXPECT_TRUE(std::isnan(empty.stddev(0)));
+}
+
 TEST(VelocitySchedule, ConstantAndBadInput) {
   const auto c = VelocitySchedule::constant(0.4, 0.2, 1.0);
   EXPECT_EQ(c.velocity(100.0), 0.4);

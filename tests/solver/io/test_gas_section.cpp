@@ -94,6 +94,21 @@ TEST(GasSection, DragScaleFromTheBondNumber) {
   EXPECT_EQ(n.gas.drag_scale, 0.25);
 }
 
+TEST(GasSection, DragScaleMultiplierIsPositiveAndGidaspowOnly) {
+  const Case c = load_case_string(
+      gidaspow_case("\"from_bond_number\"\ndrag_scale_multiplier = 0.02", kBondCohesion),
+      "case.toml");
+  EXPECT_EQ(c.gas.drag_scale_multiplier, 0.02);
+  EXPECT_EQ(load_case_string(gidaspow_case("0.3", ""), "case.toml").gas.drag_scale_multiplier,
+            1.0);
+  const std::string zero = gidaspow_case("0.3\ndrag_scale_multiplier = 0", "");
+  EXPECT_THAT(load_error(zero), HasSubstr("gas.drag_scale_multiplier"));
+  const std::string kuwagi = with_gas(
+      replace_line(kGasTables, "dem_substeps = 20", "dem_substeps = 20\ndrag_scale_multiplier = 2"));
+  EXPECT_THAT(load_error(kuwagi), HasSubstr("gas.drag_scale_multiplier"));
+  EXPECT_THAT(load_error(kuwagi), HasSubstr("kuwagi"));
+}
+
 TEST(GasSection, DragScaleFromBondNumberNeedsOne) {
   const std::string no_cohesion = gidaspow_case("\"from_bond_number\"", "");
   EXPECT_THAT(load_error(no_cohesion), HasSubstr("gas.drag_scale"));

@@ -173,6 +173,17 @@ TEST(GasCoupling, DragScaleFromTheBondNumberIsXiOfFig2) {
   EXPECT_GT(metric(other, "mean_pressure_drop"), dp * 1.05);
 }
 
+TEST(GasCoupling, TheDragScaleMultiplierScalesXi) {
+  // c xi(Bo_g) with c = 0.5 must run as the number 0.5 xi(25): the same Delta P, bit for
+  // bit (the multiplier reaches the coupling and nothing else).
+  std::string scaled = gidaspow_bed("\"from_bond_number\"\ndrag_scale_multiplier = 0.5", 25.0);
+  char number[64];
+  std::snprintf(number, sizeof number, "%.17g", 0.5 * coupling::drag_scale_factor(25.0));
+  const auto a = run(scaled, "xi_scaled");
+  const auto b = run(gidaspow_bed(number, 25.0), "xi_half");
+  EXPECT_EQ(metric(a, "mean_pressure_drop"), metric(b, "mean_pressure_drop"));
+}
+
 TEST(GasCoupling, DragScaleFromABondNumberOutsideFig2IsRefused) {
   try {
     run(gidaspow_bed("\"from_bond_number\"", 60.0), "xi_out");
