@@ -1,7 +1,8 @@
 // Atomic, durable writes (see atomic_dir.hpp): stage in this process's staging
 // folder beside the target, fsync, rename; the staging folders of this process are
 // tracked so that an exit or an interrupt removes them, and those of dead processes
-// are recognised by their marker.
+// are recognised by their marker. An interrupt first closes staging, waits for the
+// writing thread to stop, then removes the folders pass by pass, marker last.
 #include "results/atomic_dir.hpp"
 
 #include <fcntl.h>
@@ -10,7 +11,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <condition_variable>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -20,6 +23,8 @@
 #include <regex>
 #include <sstream>
 #include <system_error>
+#include <thread>
+#include <utility>
 
 #include "common/error.hpp"
 #include "results/result_target.hpp"
@@ -72,6 +77,11 @@ struct StagingRegistry {
   std::mutex mutex;
   std::vector<fs::path> folders;
   long pid = 0;
+  std::atomic<bool> closed{false};  ///< an interrupt has begun (set with mutex held)
+  std::mutex writer_mutex;          ///< orders writer_stopped and its waiters
+  std::condition_variable writer_cv;
+  bool writer_stopped = false;
+  std::size_t tidied_after_interrupt = 0;  ///< folders the stopping writer removed itself
 };
 
 StagingRegistry& registry() {
@@ -81,6 +91,11 @@ StagingRegistry& registry() {
 
 void remove_own_staging_at_exit() {
   remove_own_staging();
+}
+
+/// Refuses to stage or rename once an interrupt has begun. Call with the registry locked.
+void check_not_interrupted() {
+  if (registry().closed.load(std::memory_order_relaxed)) throw Interrupted();
 }
 
 std::string marker_text() {
@@ -135,6 +150,7 @@ fs::path own_staging_folder(const fs::path& parent) {
     reg.folders.clear();
     reg.pid = ::getpid();
   }
+  check_not_interrupted();
   const fs::path folder = parent / (".fbvv-staging-" + std::to_string(::getpid()));
   std::error_code ec;
   if (fs::is_regular_file(fs::symlink_status(folder / staging_marker_name, ec))) return folder;
@@ -162,6 +178,7 @@ void tidy_staging_folder(const fs::path& staged) {
   fs::remove(folder / staging_marker_name, ec);
   fs::remove(folder, ec);
   reg.folders.erase(it);
+  if (reg.closed.load(std::memory_order_relaxed)) ++reg.tidied_after_interrupt;
 }
 
 void replace_locked(const fs::path& staged, const fs::path& t);
@@ -241,6 +258,7 @@ void replace_with_staged(const fs::path& staged, const fs::path& target) {
   // rename: the target is then either the old, or the new complete result.
   std::lock_guard lock(registry().mutex);
   try {
+    check_not_interrupted();
     replace_locked(staged, t);
   } catch (...) {
     fs::remove_all(staged, ec);  // a refused or failed write leaves no staging behind
@@ -304,20 +322,120 @@ void write_file_atomically(const fs::path& path, const std::string& content) {
   }
 }
 
-std::size_t remove_own_staging() noexcept {
+namespace {
+
+/// Removes what is inside dir except the entry named `keep`, not following symbolic
+/// links; entries that vanish meanwhile are fine. True if nothing failed (entries
+/// created during the pass may remain: the caller repeats).
+bool remove_contents(const fs::path& dir, const fs::path& keep) {
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec);
+  if (ec) return ec == std::errc::no_such_file_or_directory;
+  bool clean = true;
+  for (const fs::directory_iterator end; it != end; it.increment(ec)) {
+    const fs::path p = it->path();
+    if (!keep.empty() && p.filename() == keep) continue;
+    std::error_code e;
+    const auto st = fs::symlink_status(p, e);
+    if (e) {
+      clean = clean && e == std::errc::no_such_file_or_directory;
+      continue;
+    }
+    if (st.type() == fs::file_type::directory) clean = remove_contents(p, {}) && clean;
+    fs::remove(p, e);  // false without error if it has vanished
+    clean = clean && !e;
+  }
+  return clean && !ec;
+}
+
+/// Removes one of this process's staging folders (see remove_own_staging). Call with
+/// the registry locked. Empty string on success, else why it is left.
+std::string remove_own_folder(const fs::path& folder,
+                              std::chrono::steady_clock::time_point deadline) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(folder, ec)) && !ec) return "";
+  const auto m = read_marker(folder);
+  if (!m || (*m)["pid"].get<long>() != ::getpid() ||
+      (*m)["start_time"].get<std::string>() != process_start_time(::getpid()))
+    return "its marker does not name this process (left alone)";
+  const fs::path marker = folder / staging_marker_name;
+  for (int passes = 0;;) {
+    if (remove_contents(folder, staging_marker_name)) {
+      // Only the marker is left: remove it, then the folder. An entry that appears
+      // in between keeps the folder; the marker is written back and the pass repeats.
+      fs::remove(marker, ec);
+      if (fs::remove(folder, ec) || !fs::exists(fs::symlink_status(folder, ec))) return "";
+      try {
+        write_file_durably(marker, marker_text());
+      } catch (const std::exception&) {
+      }
+    }
+    if (std::chrono::steady_clock::now() >= deadline)
+      return "entries kept appearing in it (a writer did not stop)";
+    if (++passes < 100)
+      std::this_thread::yield();
+    else
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+}  // namespace
+
+void begin_interrupt() noexcept {
+  auto& reg = registry();
+  std::lock_guard lock(reg.mutex);  // a staging or rename in progress completes first
+  reg.closed.store(true, std::memory_order_relaxed);
+}
+
+bool interrupt_requested() noexcept {
+  return registry().closed.load(std::memory_order_relaxed);
+}
+
+void throw_if_interrupted() {
+  if (interrupt_requested()) throw Interrupted();
+}
+
+void staged_writer_stopped() noexcept {
+  auto& reg = registry();
+  {
+    std::lock_guard lock(reg.writer_mutex);
+    reg.writer_stopped = true;
+  }
+  reg.writer_cv.notify_all();
+}
+
+bool wait_for_staged_writer(std::chrono::milliseconds limit) noexcept {
+  auto& reg = registry();
+  std::unique_lock lock(reg.writer_mutex);
+  return reg.writer_cv.wait_for(lock, limit, [&] { return reg.writer_stopped; });
+}
+
+bool has_own_staging() noexcept {
   auto& reg = registry();
   std::lock_guard lock(reg.mutex);
-  if (reg.pid != ::getpid()) return 0;
-  std::size_t removed = 0;
+  return reg.pid == ::getpid() && !reg.folders.empty();
+}
+
+StagingRemoval remove_own_staging(std::chrono::milliseconds keep_trying) noexcept {
+  auto& reg = registry();
+  std::lock_guard lock(reg.mutex);
+  StagingRemoval out;
+  if (reg.pid != ::getpid()) return out;
+  out.removed = std::exchange(reg.tidied_after_interrupt, 0);
+  const auto deadline = std::chrono::steady_clock::now() + keep_trying;
   for (const auto& folder : reg.folders) {
-    std::error_code ec;
-    // A file staged by another thread at the same moment can make one pass fail.
-    for (int attempt = 0; attempt < 5 && fs::exists(fs::symlink_status(folder, ec)); ++attempt)
-      fs::remove_all(folder, ec);
-    removed += !fs::exists(fs::symlink_status(folder, ec));
+    try {
+      const std::string why = remove_own_folder(folder, deadline);
+      if (why.empty())
+        ++out.removed;
+      else
+        out.left.push_back(folder.string() + ": " + why);
+    } catch (const std::exception& e) {  // e.g. out of memory: report, go on
+      out.left.push_back(folder.string() + ": " + e.what());
+    }
   }
   reg.folders.clear();
-  return removed;
+  return out;
 }
 
 std::vector<fs::path> remove_stale_staging(const fs::path& dir, bool recursive) {

@@ -294,6 +294,8 @@ results::CaseResult run_case(const io::Case& c, const std::filesystem::path& out
     const auto gas_start =
         static_cast<std::size_t>(std::llround(c.gas.start_time / c.simulation.time_step));
     while (done < n_steps) {
+      // An interrupt: stop writing before its cleanup removes the staged snapshots.
+      results::throw_if_interrupted();
       if (c.gas.enabled && !gas && done >= gas_start)
         gas = std::make_unique<CoupledGasRecorder>(c, sys);
       // One gas step advances dem_substeps DEM steps (the last one may overshoot end_time
