@@ -1,7 +1,7 @@
 // Hostile-input suite: signals. SIGINT and SIGTERM sent to a real fbvv child while it
-// runs (`run --snapshots`, `validate`, `bench`) remove the program's staging folders,
-// say so, and end the process by the signal (exit status 130/143 in a shell); the
-// staging folder of a SIGKILLed run is recognised (reserved name, marker) and removed
+// runs (`run --snapshots`, `validate`, `bench`) stop the run's writing, then remove the
+// program's staging folders, say so, and end the process by the signal (exit status 130/143 in a
+// shell); the staging folder of a SIGKILLed run is recognised (reserved name, marker) and removed
 // by a later run or by `fbvv report`, and nothing else of that name is touched.
 #include <fcntl.h>
 #include <signal.h>
@@ -124,6 +124,9 @@ void interrupt_run_with_snapshots(int sig, const char* name) {
   ASSERT_TRUE(wait_until([&] { return files_ending_with(tmp.path() / "out", ".vtk") > 200; }));
   c.signal_and_wait(sig);
   expect_ended_by(c, sig, name);
+  // The run stopped writing first, then its staging folder went: counted, none left.
+  EXPECT_PRED2(has_text, c.err(), "removed 1 staging folder(s)");
+  EXPECT_FALSE(has_text(c.err(), "could not remove")) << c.err();
   EXPECT_PRED1(no_paths, staging_left_below(tmp.path()));
   EXPECT_EQ(files_ending_with(tmp.path(), ".vtk"), 0u);
   EXPECT_FALSE(fs::exists(tmp.path() / "out" / "long"));
