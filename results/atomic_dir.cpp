@@ -371,7 +371,8 @@ std::string remove_own_folder(const fs::path& folder,
       }
     }
     if (std::chrono::steady_clock::now() >= deadline)
-      return "entries kept appearing in it (a writer did not stop)";
+      return "it could not be emptied in time (entries kept appearing, or could not be "
+             "removed)";
     if (++passes < 100)
       std::this_thread::yield();
     else
