@@ -50,7 +50,9 @@
 //   u_ms / u_ms,fb        l = 2: 18 % (l^2), 11 % (l^3);    l = 4: 37 % (l^2), 40 % (l^3)
 // (l = 2, l^2: one seed of five packed at 0.513 and carries most of that spread.) The
 // case runs one seed per l (seed 1: its l = 1 values are 0.916 and 1.150). The raw
-// values, their drifts and the overshoot are reported, not checked.
+// values, their drifts and the overshoot are reported, not checked. Also checked: the bed
+// weight per distributor area at l equals l = 1's to 1e-12 (the same mass as parcels;
+// sums of 1728/l^3 masses, rounding ~1e-15).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -331,6 +333,11 @@ results::CaseResult run(const Context&) {
         info(tag + "_u_ms_drift", r.u_ms / base.u_ms - 1, "1", "u_ms relative to l = 1, minus 1"));
     res.metrics.push_back(info(tag + "_voidage_drift", r.voidage - base.voidage, "1",
                                "voidage minus the l = 1 voidage"));
+    // The same bed mass at every l: 1728 / l^3 parcels of l^3 real particles' mass each.
+    res.metrics.push_back(within_rel(tag + "_bed_weight", r.weight_per_area, base.weight_per_area,
+                                     1e-12, "Pa",
+                                     "bed weight per distributor area vs l = 1 (the parcels' "
+                                     "mass scales as l^3: equal to rounding)"));
     // The checks: what coarse graining must keep whatever the packing does (header).
     const double dp_ratio = r.dp_packed_down / r.dp_fixed_bed;
     const double dp_ratio_1 = base.dp_packed_down / base.dp_fixed_bed;
