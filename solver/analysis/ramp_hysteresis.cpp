@@ -17,8 +17,7 @@ void check_curve(const std::vector<double>& u, const std::vector<double>& y, con
     if (!std::isfinite(u[k]) || !std::isfinite(y[k]))
       throw InputError(std::string("ramp hysteresis: the ") + what + " has a non-finite value");
     if (k > 0 && !(u[k] > u[k - 1]))
-      throw InputError(std::string("ramp hysteresis: the ") + what +
-                       "'s velocities must increase");
+      throw InputError(std::string("ramp hysteresis: the ") + what + "'s velocities must increase");
   }
 }
 
@@ -65,7 +64,8 @@ double hysteresis_area(const PressureCurve& up, const PressureCurve& down) {
   x.erase(std::unique(x.begin(), x.end()), x.end());
   double area = 0;
   for (std::size_t k = 1; k < x.size(); ++k) {
-    const double d0 = at(a.velocity, a.pressure_drop, x[k - 1]) - at(b.velocity, b.pressure_drop, x[k - 1]);
+    const double d0 =
+        at(a.velocity, a.pressure_drop, x[k - 1]) - at(b.velocity, b.pressure_drop, x[k - 1]);
     const double d1 = at(a.velocity, a.pressure_drop, x[k]) - at(b.velocity, b.pressure_drop, x[k]);
     area += 0.5 * (d0 + d1) * (x[k] - x[k - 1]);
   }

@@ -167,6 +167,10 @@ enum class SizeDistribution { constant, uniform, gaussian, discrete, weight_frac
 /// seeded RNG (deterministic for a given seed).
 struct RandomInsertion {
   std::size_t count = 0;
+  /// particles.random.mass [kg] (instead of count): the bed's mass; the count is
+  /// round(mass / (rho_p pi/6 E[d^3])) over the distribution of the (coarse-grained)
+  /// sizes, so a bed keeps its mass whatever the coarse-graining factor. 0 = count given.
+  double mass = 0;
   SizeDistribution distribution = SizeDistribution::constant;
   double diameter = 0;      ///< constant: d [m]; gaussian: mean
   double diameter_std = 0;  ///< gaussian standard deviation [m]
@@ -245,8 +249,8 @@ struct GasSettings {
   std::string pressure_force = "k30_effective_buoyancy";  ///< | resolved_gradient | none
   std::string mapping = "cell_centre";                    ///< | cloud_in_cell
   std::string voidage_conversion = "hoomans";             ///< 2D: hoomans | layer
-  double depth = 0;         ///< particle layer / slab thickness [m]; 0 = mean diameter (2D)
-  int dem_substeps = 10;    ///< DEM steps per gas step, >= 1
+  double depth = 0;       ///< particle layer / slab thickness [m]; 0 = mean diameter (2D)
+  int dem_substeps = 10;  ///< DEM steps per gas step, >= 1
   /// The gas is switched on at this time [s] (0 <= start < end_time, whole DEM steps):
   /// before it the particles settle alone (no drag), as a bed poured into still air
   /// that has deaerated; the ramp and the Delta P series start with the gas.

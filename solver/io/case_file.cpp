@@ -15,6 +15,7 @@
 
 #include "common/error.hpp"
 #include "results/results.hpp"
+#include "solver/core/constants.hpp"
 #include "solver/io/case_validation.hpp"
 #include "solver/io/coarse_graining_section.hpp"
 #include "solver/io/cone_section.hpp"
@@ -247,14 +248,38 @@ ParticleSpec read_particle(TableReader& t, int dimension) {
   return p;
 }
 
+/// particles.random.mass -> count, with the mean mass of one (coarse-grained) particle.
+void count_from_mass(Case& c) {
+  if (!c.particles.random || c.particles.random->mass <= 0) return;
+  RandomInsertion& r = *c.particles.random;
+  const double mean_mass = c.material.density * constants::pi / 6.0 * diameter_moment(r, 3);
+  const double n = std::round(r.mass / mean_mass);
+  if (!(n >= 1) || n > 1e9)
+    throw InputError(
+        fmt::format("particles.random.mass = {:.6g} kg is {:.6g} particles of mean mass {:.6g} kg; "
+                    "allowed: a mass of 1 .. 1e9 particles",
+                    r.mass, r.mass / mean_mass, mean_mass));
+  r.count = static_cast<std::size_t>(n);
+}
+
 const std::vector<std::string> kDistributions = {"constant", "uniform", "gaussian", "discrete",
                                                  "weight_fractions"};
 
 RandomInsertion read_random(TableReader t, const Domain& domain, int dimension) {
   RandomInsertion r;
   const auto count = read_integer_at_least(t, "count", 1, "the number of particles");
-  if (!count) t.missing("count", "the number of particles to insert");
-  r.count = static_cast<std::size_t>(*count);
+  if (const auto mass = t.number("mass")) {
+    if (count) t.fail("mass", "both count and mass are given; give exactly one");
+    if (dimension != 3)
+      t.fail("mass", "a bed's mass sets its particle count in 3D only; give count");
+    if (!(*mass > 0))
+      t.fail("mass", fmt::format("found {}; allowed: the bed mass > 0 [kg]", *mass));
+    r.mass = *mass;
+  } else if (!count) {
+    t.missing("count", "the number of particles to insert (or mass, the bed's mass [kg])");
+  } else {
+    r.count = static_cast<std::size_t>(*count);
+  }
   const std::string dist = t.choice("distribution", kDistributions, "constant");
   r.distribution = dist == "constant"   ? SizeDistribution::constant
                    : dist == "uniform"  ? SizeDistribution::uniform
@@ -489,6 +514,7 @@ Case load(const std::string& text, const std::string& origin) {
     c.coarse_graining = read_coarse_graining(*cg);
     apply_coarse_graining(c);
   }
+  count_from_mass(c);  // of the parcels: after coarse graining
   if (auto out = root.table("output")) c.output = read_output(*out);
   if (auto gas = root.table("gas")) c.gas = read_gas(*gas, c);
   root.finish();

@@ -149,7 +149,8 @@ GasSettings read_gas(TableReader t, const Case& c) {
   } else {
     t.forbid("shape_factor", "drag = \"kuwagi\" does not use it (Gidaspow's phi)");
     t.forbid("drag_scale", "drag = \"kuwagi\" does not use it (Gidaspow's xi)");
-    t.forbid("drag_scale_multiplier", "drag = \"kuwagi\" does not use it (it multiplies Gidaspow's xi)");
+    t.forbid("drag_scale_multiplier",
+             "drag = \"kuwagi\" does not use it (it multiplies Gidaspow's xi)");
   }
   g.pressure_force =
       t.choice("pressure_force", {"k30_effective_buoyancy", "resolved_gradient", "none"},

@@ -131,7 +131,9 @@ void check_resources(const Case& c, const ResourceEstimate& e, double free_disk)
         c.gas.enabled ? fmt::format(", {} x {} gas cells", c.gas.cells_x, c.gas.cells_y) : "",
         100 * kMemoryFraction, format_bytes(machine), format_bytes(kMemoryFraction * machine),
         gas_heavy ? "gas.cells_x / gas.cells_y"
-                  : (c.particles.random ? "particles.random.count" : "the number of particles")));
+                  : (c.particles.random ? (c.particles.random->mass > 0 ? "particles.random.mass"
+                                                                        : "particles.random.count")
+                                        : "the number of particles")));
   }
   if (e.output_bytes > free_disk)
     throw InputError(fmt::format(

@@ -200,10 +200,11 @@ void CoupledGasRecorder::add_ramp_hysteresis(const analysis::PressureCurve& up,
   for (double x : sd) finite = finite && std::isfinite(x);
   if (finite) {
     const auto umb = analysis::bubbling_onset(up.velocity, sd, 0.05 * wa);
-    r.metrics.push_back(info(gas_.cone() ? "u_mb" : "u_mb_fluctuation", umb ? *umb : NAN, "m/s",
-                             umb ? "fluidization branch: the level's Delta P standard deviation "
-                                   "reaches 5 % of W / A"
-                                 : "no level of the fluidization branch fluctuates by 5 % of W / A"));
+    r.metrics.push_back(
+        info(gas_.cone() ? "u_mb" : "u_mb_fluctuation", umb ? *umb : NAN, "m/s",
+             umb ? "fluidization branch: the level's Delta P standard deviation "
+                   "reaches 5 % of W / A"
+                 : "no level of the fluidization branch fluctuates by 5 % of W / A"));
   }
   if (!h_up.empty() && std::isfinite(h_up.front()) && h_up.front() > 0) {
     double hmax = 0;

@@ -161,10 +161,10 @@ CoupledGas::CoupledGas(const io::Case& c, dem::DemSystem& dem) : settings_(c.gas
   cs.gidaspow.viscosity = g.viscosity;
   cs.gidaspow.density = g.density;
   cs.gidaspow.shape_factor = g.shape_factor;
-  cs.gidaspow.drag_scale = g.drag_scale_multiplier *
-                           (g.drag_scale_from_bond_number
-                                ? coupling::drag_scale_factor(c.cohesion.bond_number)
-                                : g.drag_scale);
+  cs.gidaspow.drag_scale =
+      g.drag_scale_multiplier * (g.drag_scale_from_bond_number
+                                     ? coupling::drag_scale_factor(c.cohesion.bond_number)
+                                     : g.drag_scale);
   cs.gidaspow.switch_voidage = g.switch_voidage;
   cs.pressure_force =
       coupling::particle_pressure_force_from_string(g.pressure_force, "gas.pressure_force");

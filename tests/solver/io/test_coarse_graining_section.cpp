@@ -5,7 +5,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "solver/io/case_file.hpp"
+#include "solver/io/size_distribution.hpp"
 #include "tests/solver/io/case_text.hpp"
 
 namespace fbvv::io {
@@ -45,6 +48,18 @@ region_max = [0.05, 0.05, 0.05]
 [coarse_graining]
 factor = 4
 )";
+
+TEST(CoarseGraining, ABedGivenByItsMassKeepsItAsFewerParcels) {
+  // particles.random.mass = 5e-6 kg: at l = 4 the count is that mass over the mean
+  // parcel mass, l^3 = 64 times the real particles' (the moments of the l = 1 case).
+  const std::string by_mass = replace_line(kRandomCase, "count = 10", "mass = 5e-6");
+  const Case real = load_case_string(replace_line(by_mass, "factor = 4", "factor = 1"), "r.toml");
+  const Case cg = load_case_string(by_mass, "cg.toml");
+  const double m_real =
+      7800.0 * 3.14159265358979323846 / 6.0 * diameter_moment(*real.particles.random, 3);
+  EXPECT_EQ(real.particles.random->count, static_cast<std::size_t>(std::round(5e-6 / m_real)));
+  EXPECT_EQ(cg.particles.random->count, static_cast<std::size_t>(std::round(5e-6 / (64 * m_real))));
+}
 
 TEST(CoarseGraining, ScalesTheInsertionAndTheLinearStiffness) {
   const Case c = load_case_string(kRandomCase, "cg.toml");

@@ -99,12 +99,11 @@ TEST(GasSection, DragScaleMultiplierIsPositiveAndGidaspowOnly) {
       gidaspow_case("\"from_bond_number\"\ndrag_scale_multiplier = 0.02", kBondCohesion),
       "case.toml");
   EXPECT_EQ(c.gas.drag_scale_multiplier, 0.02);
-  EXPECT_EQ(load_case_string(gidaspow_case("0.3", ""), "case.toml").gas.drag_scale_multiplier,
-            1.0);
+  EXPECT_EQ(load_case_string(gidaspow_case("0.3", ""), "case.toml").gas.drag_scale_multiplier, 1.0);
   const std::string zero = gidaspow_case("0.3\ndrag_scale_multiplier = 0", "");
   EXPECT_THAT(load_error(zero), HasSubstr("gas.drag_scale_multiplier"));
-  const std::string kuwagi = with_gas(
-      replace_line(kGasTables, "dem_substeps = 20", "dem_substeps = 20\ndrag_scale_multiplier = 2"));
+  const std::string kuwagi = with_gas(replace_line(kGasTables, "dem_substeps = 20",
+                                                   "dem_substeps = 20\ndrag_scale_multiplier = 2"));
   EXPECT_THAT(load_error(kuwagi), HasSubstr("gas.drag_scale_multiplier"));
   EXPECT_THAT(load_error(kuwagi), HasSubstr("kuwagi"));
 }
@@ -226,19 +225,18 @@ namespace fbvv::io::testing {
 namespace {
 
 TEST(GasSection, StartTimeLetsTheBedSettleFirst) {
-  const std::string tables = replace_line(kGasTables, "dem_substeps = 20",
-                                          "dem_substeps = 20\nstart_time = 4e-4");
+  const std::string tables =
+      replace_line(kGasTables, "dem_substeps = 20", "dem_substeps = 20\nstart_time = 4e-4");
   EXPECT_DOUBLE_EQ(load_case_string(with_gas(tables), "case.toml").gas.start_time, 4e-4);
   EXPECT_DOUBLE_EQ(load_case_string(with_gas(), "case.toml").gas.start_time, 0.0);
   for (const char* bad : {"start_time = -1e-4", "start_time = 1e-3", "start_time = nan"}) {
-    const std::string msg =
-        load_error(with_gas(replace_line(kGasTables, "dem_substeps = 20",
-                                         std::string("dem_substeps = 20\n") + bad)));
+    const std::string msg = load_error(with_gas(
+        replace_line(kGasTables, "dem_substeps = 20", std::string("dem_substeps = 20\n") + bad)));
     EXPECT_THAT(msg, HasSubstr("gas.start_time")) << bad;
   }
   // A whole number of DEM steps.
-  const std::string frac = replace_line(kGasTables, "dem_substeps = 20",
-                                        "dem_substeps = 20\nstart_time = 4.5e-6");
+  const std::string frac =
+      replace_line(kGasTables, "dem_substeps = 20", "dem_substeps = 20\nstart_time = 4.5e-6");
   EXPECT_THAT(load_error(with_gas(frac)), HasSubstr("whole number of time steps"));
 }
 

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "solver/io/size_distribution.hpp"
 #include "tests/solver/io/case_text.hpp"
 
@@ -131,6 +133,35 @@ TEST(WeightFractionKeys, BondReferenceDiameterIsRequiredWithoutAWeightTable) {
   EXPECT_THAT(message, HasSubstr("weight_fractions"));
   EXPECT_THAT(load_error(bond_case("reference_diameter = 0.0\n")),
               HasSubstr("cohesion.reference_diameter"));
+}
+
+}  // namespace
+}  // namespace fbvv::io::testing
+
+namespace fbvv::io::testing {
+namespace {
+
+// particles.random.mass: the count is the mass over the mean particle mass of the table,
+// by number: E[m] = rho pi/6 sum_i n_i d_i^3 = rho pi/6 / sum_i (w_i / d_i^3).
+TEST(BedMassKey, SetsTheCountFromTheTablesMeanParticleMass) {
+  const std::string table =
+      with_weights("class_diameters = [1.8e-4, 2e-4]\nclass_weight_fractions = [0.2, 0.8]");
+  const double mean_mass =
+      7800.0 * 3.14159265358979323846 / 6.0 / (0.2 / std::pow(1.8e-4, 3) + 0.8 / std::pow(2e-4, 3));
+  const Case c = load_case_string(replace_line(table, "count = 10", "mass = 3.2e-6"), "case.toml");
+  EXPECT_EQ(c.particles.random->count, static_cast<std::size_t>(std::round(3.2e-6 / mean_mass)));
+  EXPECT_EQ(c.particles.random->mass, 3.2e-6);
+}
+
+TEST(BedMassKey, ExactlyOneOfCountAndMassAndAPositiveMass) {
+  const std::string both = replace_line(kFullCase, "count = 10", "count = 10\nmass = 1e-6");
+  EXPECT_THAT(load_error(both), HasSubstr("particles.random.mass"));
+  EXPECT_THAT(load_error(both), HasSubstr("exactly one"));
+  EXPECT_THAT(load_error(replace_line(kFullCase, "count = 10", "mass = -1.0")),
+              HasSubstr("the bed mass > 0"));
+  EXPECT_THAT(load_error(replace_line(kFullCase, "count = 10", "")), HasSubstr("mass"));
+  EXPECT_THAT(load_error(replace_line(kFullCase, "count = 10", "mass = 1e9")),
+              HasSubstr("1 .. 1e9 particles"));
 }
 
 }  // namespace
