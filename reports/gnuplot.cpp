@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -35,6 +36,25 @@ std::string tail_of_file(const fs::path& p, std::size_t max_chars) {
   if (s.size() > max_chars) s = "..." + s.substr(s.size() - max_chars);
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
+}
+
+/// A map line's cell size (from the spacing of its cell centres; one distinct value
+/// along an axis borrows the other's, none gives unit cells) and the colour bar: the
+/// value column as its label, its range up to the largest finite value of the maps.
+void map_cells(const results::Series& s, const results::PlotLine& line, PlotScript& script,
+               std::size_t i) {
+  double dx = grid_spacing(s, line.x), dy = grid_spacing(s, line.y);
+  if (dx == 0) dx = dy;
+  if (dy == 0) dy = dx;
+  if (dx == 0) dx = dy = 1;
+  script.lines[i].half_cell_x = 0.5 * dx;
+  script.lines[i].half_cell_y = 0.5 * dy;
+  if (script.colorbar_label.empty()) script.colorbar_label = line.value;
+  const std::size_t iv = column_index(s, line.value), ix = column_index(s, line.x),
+                    iy = column_index(s, line.y);
+  for (const auto& row : s.rows)
+    if (std::isfinite(row[iv]) && std::isfinite(row[ix]) && std::isfinite(row[iy]))
+      script.colorbar_max = std::max(script.colorbar_max, row[iv]);
 }
 
 }  // namespace
@@ -76,13 +96,28 @@ std::string gnuplot_script(const PlotScript& p) {
         i + 1, palette[i], point_types[i]);
   // Particle snapshots (style circles): equal axes; colour from the group label through
   // the palette's line types (label < 0: grey).
-  bool circles = false;
-  for (const auto& l : p.lines) circles = circles || l.style == "circles";
-  if (circles) {
+  bool circles = false, map = false;
+  for (const auto& l : p.lines) {
+    circles = circles || l.style == "circles";
+    map = map || l.style == "map";
+  }
+  if (circles || map)
     s += "set size ratio -1\nset xtics rotate by -45\nset format x '%.3g'\nset format y '%.3g'\n";
+  if (circles) {
     for (int i = 0; i < palette_size; ++i)
       s += fmt::format("set linetype {} linecolor rgb '{}'\n", 20 + i, palette[i]);
     s += "set linetype 19 linecolor rgb '#b0b0b0'\n";
+  }
+  // Heat maps (style map): one filled box per cell, a sequential palette from pale yellow
+  // (0, still distinct from the white outside the data) to dark blue (ColorBrewer YlGnBu,
+  // readable in grey and with colour-vision deficiencies), the colour bar over [0, max];
+  // the grid behind the boxes, later lines (an outline) on top.
+  if (map) {
+    s += "set palette defined (0 '#ffffd9', 0.125 '#edf8b1', 0.25 '#c7e9b4', 0.375 '#7fcdbb', "
+         "0.5 '#41b6c4', 0.625 '#1d91c0', 0.75 '#225ea8', 0.875 '#253494', 1 '#081d58')\n";
+    const double top = std::isfinite(p.colorbar_max) && p.colorbar_max > 0 ? p.colorbar_max : 1;
+    s += fmt::format("set cbrange [0:{:.17g}]\nset colorbox\nset grid back\n", top);
+    if (!p.colorbar_label.empty()) s += "set cblabel " + gnuplot_string(p.colorbar_label) + "\n";
   }
   s += "plot ";
   for (std::size_t i = 0; i < p.lines.size(); ++i) {
@@ -93,6 +128,14 @@ std::string gnuplot_script(const PlotScript& p) {
           "{} using 1:2:3:($4 < 0 ? 19 : 20 + int($4) % {}) with circles linecolor variable "
           "fill solid 0.85 noborder title {}",
           gnuplot_string(l.data_file.string()), palette_size, gnuplot_string(l.title));
+      continue;
+    }
+    if (l.style == "map") {
+      s += fmt::format(
+          "{} using 1:2:({:.17g}):({:.17g}):3 with boxxyerror fillcolor palette "
+          "fillstyle solid 1.0 noborder title {}",
+          gnuplot_string(l.data_file.string()), l.half_cell_x, l.half_cell_y,
+          gnuplot_string(l.title));
       continue;
     }
     const std::string style = l.style == "points"        ? "points"
@@ -184,6 +227,7 @@ FigureFiles render_plot(const results::CaseResult& result, const results::Plot& 
     const LineData d =
         write_line_data(*series, plot.lines[i], plot.logx, plot.logy, script.lines[i].data_file);
     drawable += d.drawable;
+    if (plot.lines[i].style == "map") map_cells(*series, plot.lines[i], script, i);
     // A decimated line says so in its legend entry, and the figure in its caption.
     if (const std::string note = decimation_note(d); !note.empty()) {
       script.lines[i].title += " [" + note + "]";

@@ -23,9 +23,15 @@ struct PlotScript {
   struct Line {
     std::filesystem::path data_file;  ///< absolute; two columns x y
     std::string title;
-    std::string style;  ///< lines | points | linespoints
+    std::string style;  ///< lines | points | linespoints | circles | map
+    /// map: half the cell size along x and y (axis units), each box centred on its row
+    double half_cell_x = 0, half_cell_y = 0;
   };
   std::vector<Line> lines;
+  /// With map lines: the colour bar's label (the value column) and its range [0, max]
+  /// (max <= 0 or non-finite: [0, 1]).
+  std::string colorbar_label;
+  double colorbar_max = 0;
   std::filesystem::path png;              ///< absolute
   std::filesystem::path svg;              ///< absolute
   std::string png_terminal = "pngcairo";  ///< "pngcairo" or "png"

@@ -26,13 +26,16 @@ LineData write_line_data(const results::Series& s, const results::PlotLine& line
   const bool circles = line.style == "circles";
   const std::size_t ir = circles ? column_index(s, line.radius) : 0;
   const std::size_t ic = circles ? column_index(s, line.color) : 0;
+  const bool map = line.style == "map";  // a third column: the cell's value
+  const std::size_t iv = map ? column_index(s, line.value) : 0;
   max_points = std::max<std::size_t>(max_points, 2);
 
   LineData d;
   d.rows = s.rows.size();
   auto drawable = [&](const std::vector<double>& row) {
     const double x = row[ix], y = row[iy];
-    return std::isfinite(x) && std::isfinite(y) && (!logx || x > 0) && (!logy || y > 0);
+    return std::isfinite(x) && std::isfinite(y) && (!logx || x > 0) && (!logy || y > 0) &&
+           (!map || std::isfinite(row[iv]));
   };
   for (const auto& row : s.rows) d.drawable += drawable(row);
 
@@ -56,6 +59,10 @@ LineData write_line_data(const results::Series& s, const results::PlotLine& line
       append(row[ir]);
       text += ' ';
       append(row[ic]);
+    }
+    if (map) {
+      text += ' ';
+      append(row[iv]);
     }
     text += '\n';
     ++d.written;
@@ -92,6 +99,24 @@ LineData write_line_data(const results::Series& s, const results::PlotLine& line
   }
   write_text_file(file, text);
   return d;
+}
+
+double grid_spacing(const results::Series& s, const std::string& column) {
+  std::vector<double> v;
+  v.reserve(s.rows.size());
+  const std::size_t ic = column_index(s, column);
+  for (const auto& row : s.rows)
+    if (std::isfinite(row[ic])) v.push_back(row[ic]);
+  std::sort(v.begin(), v.end());
+  if (v.size() < 2) return 0;
+  // Values closer than 1e-9 of the range are one grid line (centres written in decimal).
+  const double same = 1e-9 * (v.back() - v.front());
+  double gap = 0;
+  for (std::size_t k = 1; k < v.size(); ++k) {
+    const double d = v[k] - v[k - 1];
+    if (d > same && (gap == 0 || d < gap)) gap = d;
+  }
+  return std::isfinite(gap) ? gap : 0;
 }
 
 std::string decimation_note(const LineData& d) {

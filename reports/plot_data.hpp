@@ -1,6 +1,7 @@
 // The data of one plotted line: the x and y columns of a series, as the two-column
 // whitespace-separated file gnuplot reads (non-finite values as NaN, which gnuplot
-// treats as undefined and skips). A line of more rows than the plot limit is
+// treats as undefined and skips; circles add the radius and colour columns, maps the
+// value column). A line of more rows than the plot limit is
 // decimated so that every figure stays bounded: lines keep the minimum and the maximum
 // of each bucket of consecutive rows (peaks stay visible), points and circles every
 // k-th row; the figure states it (decimation_note).
@@ -32,6 +33,10 @@ struct LineData {
 LineData write_line_data(const results::Series& s, const results::PlotLine& line, bool logx,
                          bool logy, const std::filesystem::path& file,
                          std::size_t max_points = max_plot_points_per_line);
+
+/// A map's cell width along `column`: the smallest gap between distinct finite values
+/// of the column (cell centres of a regular grid), 0 with fewer than two distinct values.
+double grid_spacing(const results::Series& s, const std::string& column);
 
 /// "" for a line written whole; else e.g. "min and max of every 100 rows, 20000 of
 /// 1000000 rows plotted" or "one row of every 50, 20000 of 1000000 rows plotted".

@@ -84,6 +84,7 @@ Json to_json(const CaseResult& r) {
       jl["style"] = l.style;
       if (!l.radius.empty()) jl["radius"] = l.radius;
       if (!l.color.empty()) jl["color"] = l.color;
+      if (!l.value.empty()) jl["value"] = l.value;
       jp["lines"].push_back(std::move(jl));
     }
     j["plots"].push_back(std::move(jp));
@@ -322,7 +323,7 @@ CaseResult read_case_result(const fs::path& dir) {
       const std::string lkey = key + ".lines[" + std::to_string(l) + "]";
       const Json& jl = lines[l];
       if (!jl.is_object()) rd.fail(lkey, "expected an object, got " + StrictReader::kind(jl));
-      rd.only_keys(jl, lkey, {"series", "x", "y", "title", "style", "radius", "color"});
+      rd.only_keys(jl, lkey, {"series", "x", "y", "title", "style", "radius", "color", "value"});
       PlotLine line;
       line.series = rd.string(jl, lkey, "series");
       line.x = rd.string(jl, lkey, "x");
@@ -331,6 +332,7 @@ CaseResult read_case_result(const fs::path& dir) {
       line.style = rd.string(jl, lkey, "style");
       if (jl.contains("radius")) line.radius = rd.string(jl, lkey, "radius");
       if (jl.contains("color")) line.color = rd.string(jl, lkey, "color");
+      if (jl.contains("value")) line.value = rd.string(jl, lkey, "value");
       plot.lines.push_back(std::move(line));
     }
     r.plots.push_back(std::move(plot));

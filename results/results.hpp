@@ -51,11 +51,15 @@ struct PlotLine {
   std::string x;                ///< column name
   std::string y;                ///< column name
   std::string title;            ///< legend entry
-  std::string style = "lines";  ///< "lines" | "points" | "linespoints" | "circles"
+  std::string style = "lines";  ///< "lines" | "points" | "linespoints" | "circles" | "map"
   /// "circles" only (particle snapshots): the radius column (axis units) and an integer
   /// colour column (a group label, < 0 = none, drawn grey).
   std::string radius = {};
   std::string color = {};
+  /// "map" only (a field on a regular grid, e.g. an r-z solid-fraction map): the value
+  /// column, drawn as a heat map of one cell per row (x, y the cell centre) with a colour
+  /// bar over [0, max value]; rows with a non-finite x, y or value are left out.
+  std::string value = {};
 };
 
 /// A figure the report renders with gnuplot (PNG and SVG).

@@ -113,10 +113,10 @@ void validate_case_result(const CaseResult& r, const std::string& where) {
         violation(where, lkey + ".y",
                   "series '" + line.series + "' has no column '" + line.y + "'");
       if (line.style != "lines" && line.style != "points" && line.style != "linespoints" &&
-          line.style != "circles")
-        violation(
-            where, lkey + ".style",
-            "unknown style '" + line.style + "' (allowed: lines, points, linespoints, circles)");
+          line.style != "circles" && line.style != "map")
+        violation(where, lkey + ".style",
+                  "unknown style '" + line.style +
+                      "' (allowed: lines, points, linespoints, circles, map)");
       if (line.style == "circles") {
         if (!has_column(line.radius))
           violation(where, lkey + ".radius",
@@ -126,6 +126,14 @@ void validate_case_result(const CaseResult& r, const std::string& where) {
                     "circles need a colour column of series '" + line.series + "'");
       } else if (!line.radius.empty() || !line.color.empty()) {
         violation(where, lkey + ".radius", "radius and color are for style 'circles' only");
+      }
+      if (line.style == "map") {
+        if (!has_column(line.value))
+          violation(where, lkey + ".value",
+                    "a map needs a value column of series '" + line.series + "' (got '" +
+                        line.value + "')");
+      } else if (!line.value.empty()) {
+        violation(where, lkey + ".value", "value is for style 'map' only");
       }
     }
   }

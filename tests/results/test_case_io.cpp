@@ -301,6 +301,45 @@ TEST(CaseIo, WriterRejectsInvalidResultsAndWritesNothing) {
   rejected([](CaseResult& r) { r.plots[1].lines[0].color.clear(); });
   rejected([](CaseResult& r) { r.plots[0].lines[0].radius = "x [m]"; });  // not circles
   rejected([](CaseResult& r) { r.title = "\xff\xfe not UTF-8"; });
+  // A heat map needs its value column; other styles may not have one.
+  rejected([](CaseResult& r) {
+    r.plots[0].lines[0].style = "map";
+    r.plots[0].lines[0].value = "no such column";
+  });
+  rejected([](CaseResult& r) { r.plots[0].lines[0].style = "map"; });      // no value column
+  rejected([](CaseResult& r) { r.plots[0].lines[0].value = "v [m/s]"; });  // not a map
+}
+
+TEST(CaseIo, MapPlotRoundTripsWithItsValueColumn) {
+  ScratchDir tmp;
+  CaseResult w = sample_result();
+  w.plots.push_back({"field",
+                     "A field",
+                     "x [m]",
+                     "t [s]",
+                     false,
+                     false,
+                     {{"trajectory", "x [m]", "t [s]", "map", "map", "", "", "v [m/s]"}}});
+  write_case_result(w, tmp.path() / "case");
+  const CaseResult r = read_case_result(tmp.path() / "case");
+  ASSERT_EQ(r.plots.size(), w.plots.size());
+  EXPECT_EQ(r.plots.back().lines[0].style, "map");
+  EXPECT_EQ(r.plots.back().lines[0].value, "v [m/s]");
+  EXPECT_EQ(r.plots[0].lines[0].value, "");  // absent for the other styles
+  // A metrics.json naming a value column the series lacks is refused on reading.
+  const fs::path json = tmp.path() / "case" / "metrics.json";
+  std::string text = slurp(json);
+  const std::string from = "\"value\": \"v [m/s]\"";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, from.size(), "\"value\": \"w [m/s]\"");
+  spit(json, text);
+  try {
+    read_case_result(tmp.path() / "case");
+    FAIL() << "accepted a map without its value column";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(".value"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CaseIo, FindCaseDirsFindsNestedCasesSorted) {
