@@ -189,6 +189,9 @@ struct ParticleSettings {
 
 /// F_rep of the agglomerate analysis' rebound criterion (Kuwagi 2000 K25-K28 or exact K22).
 enum class ReboundMode { paper, exact };
+/// When a [cone] run with gas writes r-z solid-fraction maps (sim/solid_fraction_map.hpp):
+/// automatic = ramp_levels with a [gas.ramp], else end.
+enum class SolidFractionMaps { automatic, ramp_levels, end, none };
 
 struct OutputSettings {
   bool snapshots = false;     ///< write particle snapshots (VTK) at output_interval
@@ -204,6 +207,9 @@ struct OutputSettings {
   /// velocities) of every completed contact: series `contacts` and first_contact_*
   /// metrics. Costs a pass over the contacts per step, so off by default.
   bool contact_statistics = false;
+  /// r-z solid-fraction maps of a [cone] run with gas: at the end of each ramp level,
+  /// at the end of the run, or none (docs/case-format.md, "[output]").
+  SolidFractionMaps solid_fraction_maps = SolidFractionMaps::automatic;
 };
 
 /// Two-way coupled gas phase ([gas]; docs/case-format.md, "Gas"): a planar staggered

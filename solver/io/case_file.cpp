@@ -453,6 +453,12 @@ OutputSettings read_output(TableReader t) {
   o.agglomerate_rebound = rebound == "paper" ? ReboundMode::paper : ReboundMode::exact;
   o.agglomerate_report_time = t.number("agglomerate_report_time").value_or(0.0);
   o.contact_statistics = t.boolean("contact_statistics").value_or(o.contact_statistics);
+  // Absent: automatic (the levels of a ramp, else the end; docs/case-format.md).
+  const std::string maps = t.choice("solid_fraction_maps", {"ramp_levels", "end", "none"}, "");
+  o.solid_fraction_maps = maps == "ramp_levels" ? SolidFractionMaps::ramp_levels
+                          : maps == "end"       ? SolidFractionMaps::end
+                          : maps == "none"      ? SolidFractionMaps::none
+                                                : SolidFractionMaps::automatic;
   if (!(o.agglomerate_report_time >= 0))
     t.fail("agglomerate_report_time", "allowed: a time >= 0 [s] (0 = end_time)");
   t.finish();

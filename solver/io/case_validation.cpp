@@ -577,6 +577,16 @@ void validate_case_fields(const Case& c, const SourceMap* sources) {
     ck.fail("output.contact_statistics",
             "is not available with [gas]: the coupling advances several DEM steps at a time, "
             "and a contact is observed at every step");
+  // Maps of the coupling's voidage on the r-z grid: a [cone] with gas (and a ramp for levels).
+  const auto maps = c.output.solid_fraction_maps;
+  if ((maps == SolidFractionMaps::end || maps == SolidFractionMaps::ramp_levels) &&
+      !(c.cone.enabled && c.gas.enabled))
+    ck.fail("output.solid_fraction_maps",
+            "\"ramp_levels\" and \"end\" need a [cone] with [gas] (the maps are of the r-z gas "
+            "grid's voidage); allowed here: \"none\"");
+  if (maps == SolidFractionMaps::ramp_levels && !c.gas.ramp.enabled)
+    ck.fail("output.solid_fraction_maps",
+            "\"ramp_levels\" needs a [gas.ramp]; allowed without one: \"end\", \"none\"");
   if (c.particles.random && c.particles.random->count == 0)
     ck.fail("particles.random.count",
             "found 0; allowed: >= 1 (remove [particles.random] to insert none)");

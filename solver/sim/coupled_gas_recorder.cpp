@@ -11,6 +11,7 @@ namespace fbvv::sim {
 
 CoupledGasRecorder::CoupledGasRecorder(const io::Case& c, dem::DemSystem& dem)
     : gas_(c, dem),
+      maps_(c, gas_),
       end_time_(c.simulation.end_time),
       probe_interval_(c.gas.probe_interval),
       series_{"pressure_drop",
@@ -25,6 +26,7 @@ void CoupledGasRecorder::step() {
   iterations_ += report.iterations;
   if (!report.converged) ++unconverged_;
   last_dp_ = gas_.pressure_drop();
+  maps_.after_step();
   const double t = gas_.coupler().time();
   times_.push_back(t);
   dps_.push_back(last_dp_);
@@ -76,6 +78,7 @@ void CoupledGasRecorder::add_results(results::CaseResult& r) const {
        false,
        {{"pressure_drop", "t [s]", "pressure_drop [Pa]", "Delta P at the probe", "lines"},
         {"pressure_drop", "t [s]", "weight_per_area [Pa]", "bed weight / area", "lines"}}});
+  maps_.add_results(r);
   const auto* ramp = gas_.ramp();
   if (ramp == nullptr) return;
   analysis::PressureCurve up, down;

@@ -2,10 +2,12 @@
 // probe (physics.md §3.3; Kuwagi 2000 Fig. 4a), its mean and fluctuation over the second
 // half of the run against the bed weight per area, the gas solver's iteration counts,
 // and, with a [gas.ramp], the per-level (U, Delta P) curves of both branches and the
-// u_mf of physics.md §5 (solver/analysis/ums_extraction.hpp).
+// u_mf of physics.md §5 (solver/analysis/ums_extraction.hpp); with [cone], the r-z
+// solid-fraction maps (solid_fraction_map.hpp).
 #pragma once
 #include "results/results.hpp"
 #include "solver/sim/gas_coupling.hpp"
+#include "solver/sim/solid_fraction_map.hpp"
 
 namespace fbvv::sim {
 
@@ -20,6 +22,7 @@ class CoupledGasRecorder {
 
  private:
   CoupledGas gas_;
+  SolidFractionMapRecorder maps_;  ///< after gas_ (it reads the coupling's voidage)
   double end_time_;
   double probe_interval_;
   double next_sample_ = 0;
