@@ -131,7 +131,7 @@ time_step = 1e-5
 end_time = 0.0015
 gravity = [0.0, -9.81, 0.0]
 [domain]
-min = [0.0, 0.0, 0.0]
+min = [-6e-3, 0.0, -6e-3]
 max = [6e-3, 10e-3, 6e-3]
 [cone]
 inlet_diameter = 6e-3
