@@ -101,8 +101,12 @@ std::string gnuplot_script(const PlotScript& p) {
     circles = circles || l.style == "circles";
     map = map || l.style == "map";
   }
+  // A map of a tall vessel is narrow: its x labels stand upright so they do not overlap.
   if (circles || map)
-    s += "set size ratio -1\nset xtics rotate by -45\nset format x '%.3g'\nset format y '%.3g'\n";
+    s += fmt::format(
+        "set size ratio -1\nset xtics rotate by {}\nset format x '%.3g'\n"
+        "set format y '%.3g'\n",
+        map ? -90 : -45);
   if (circles) {
     for (int i = 0; i < palette_size; ++i)
       s += fmt::format("set linetype {} linecolor rgb '{}'\n", 20 + i, palette[i]);
