@@ -4,12 +4,14 @@
 // and, with a [gas.ramp], the per-level (U, Delta P) curves of both branches and the
 // u_mf of physics.md §5 (solver/analysis/ums_extraction.hpp), the overshoot, the
 // hysteresis between the branches, the bubbling onset u_mb from the level fluctuations
-// (solver/analysis/ramp_hysteresis.hpp) and, in a cone, the bed height per level.
+// (solver/analysis/ramp_hysteresis.hpp) and, with [cone], the bed height per level and
+// the r-z solid-fraction maps (solid_fraction_map.hpp).
 #pragma once
 #include "results/results.hpp"
 #include "solver/analysis/ums_extraction.hpp"
 #include "solver/core/cone_geometry.hpp"
 #include "solver/sim/gas_coupling.hpp"
+#include "solver/sim/solid_fraction_map.hpp"
 
 namespace fbvv::sim {
 
@@ -28,6 +30,7 @@ class CoupledGasRecorder {
                            const std::vector<double>& sd_up, const std::vector<double>& h_up,
                            results::CaseResult& r) const;
   CoupledGas gas_;
+  SolidFractionMapRecorder maps_;  ///< after gas_ (it reads the coupling's voidage)
   double end_time_;
   double probe_interval_;
   double next_sample_ = 0;
