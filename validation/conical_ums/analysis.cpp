@@ -266,16 +266,23 @@ CaseResult analyse(const AnalysisInput& in) {
                                       "(u_ms - experiment) / experiment"));
     r.metrics.push_back(results::info("u_ms_error_vs_paper_" + tag, e_pap, "1",
                                       "(u_ms - paper's CFD-DEM) / paper's CFD-DEM"));
-    r.metrics.push_back(
-        results::info("u_ms_sd_" + tag, u.sd, "m/s", "seed standard deviation of u_ms"));
+    if (u.n > 1)
+      r.metrics.push_back(
+          results::info("u_ms_sd_" + tag, u.sd, "m/s", "seed standard deviation of u_ms"));
     const Stat& up = cr.stat.at("u_ms_fluidization_peak");
     r.metrics.push_back(results::info("u_ms_fluidization_peak_" + tag, up.mean, "m/s",
                                       "fluidization branch: velocity of the pressure peak"));
+    // u_mb: the seeds whose ramp reached the bubbling threshold (docs/decisions.md, "u_mb").
     const Stat& umb = cr.stat.at("u_mb");
-    r.metrics.push_back(results::info("u_mb_" + tag, umb.mean, "m/s",
-                                      "bubbling onset: Delta P fluctuation reaches 5 % of W/A"));
-    r.metrics.push_back(results::info("u_mb_over_u_ms_" + tag, umb.mean / u.mean, "1",
-                                      "S2: about 1.1 (0.46/0.40 and 0.49/0.45 at h0 = 2.4 cm)"));
+    r.metrics.push_back(results::info("u_mb_found_" + tag, umb.n, "1",
+                                      "seeds whose fluidization branch reached the bubbling "
+                                      "threshold (Delta P fluctuation 5 % of W/A)"));
+    if (umb.n > 0) {
+      r.metrics.push_back(results::info("u_mb_" + tag, umb.mean, "m/s",
+                                        "bubbling onset: Delta P fluctuation reaches 5 % of W/A"));
+      r.metrics.push_back(results::info("u_mb_over_u_ms_" + tag, umb.mean / u.mean, "1",
+                                        "S2: about 1.1 (0.46/0.40 and 0.49/0.45 at h0 = 2.4 cm)"));
+    }
     for (const auto& [m, unit] :
          std::vector<std::pair<std::string, std::string>>{{"pressure_overshoot", "1"},
                                                           {"hysteresis_area_over_weight", "1"},
