@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "common/error.hpp"
 #include "fbvv/build_info.hpp"
+#include "results/atomic_dir.hpp"
 #include "results/results.hpp"
 #include "verification/registry.hpp"
 
@@ -49,6 +50,8 @@ int run_verify(const VerifyOptions& o) {
     results::CaseResult r;
     try {
       r = c->run(verification::Context{dir});
+    } catch (const results::Interrupted&) {
+      throw;  // a signal stops the whole command, not just this case
     } catch (const std::exception& e) {
       // A case that throws has failed: record it so the report and the gate see it.
       r = results::CaseResult{};

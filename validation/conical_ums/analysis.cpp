@@ -44,6 +44,8 @@ struct Condition {
   std::string id, psd;  ///< psd: "gauss" | "narrow"
   int bond = 0, height_mm = 0;
   int cells_x = 0, cells_y = 0;  ///< grid-study variant (0: the base grid)
+  int sector_deg = 0;            ///< sector-study variant "-cone<deg>" (0: the campaign's)
+  bool variant() const { return cells_x != 0 || sector_deg != 0; }
 };
 
 std::optional<Condition> parse_condition(const std::string& id) {
@@ -59,6 +61,10 @@ std::optional<Condition> parse_condition(const std::string& id) {
     c.cells_x = nx;
     c.cells_y = ny;
   }
+  int deg = 0;
+  const auto pos = id.find("-cone");
+  if (pos != std::string::npos && std::sscanf(id.c_str() + pos, "-cone%d", &deg) == 1)
+    c.sector_deg = deg;
   return c;
 }
 
@@ -97,6 +103,42 @@ double metric_or_nan(const CaseResult& r, const std::string& name) {
   return NAN;
 }
 
+const Series* find_series(const CaseResult& r, const std::string& name) {
+  for (const auto& s : r.series)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+int column_or_minus(const Series& s, const std::string& name) {
+  for (std::size_t k = 0; k < s.columns.size(); ++k)
+    if (s.columns[k] == name) return static_cast<int>(k);
+  return -1;
+}
+
+/// The packed bed's Delta P at the first ramp level over W/A (the fixed bed below u_ms).
+double packed_pressure_drop_over_weight(const CaseResult& r) {
+  const Series* s = find_series(r, "ramp_curve");
+  if (s == nullptr || s->rows.empty()) return NAN;
+  const int u = column_or_minus(*s, "dP up [Pa]"), w = column_or_minus(*s, "W/A [Pa]");
+  if (u < 0 || w < 0) return NAN;
+  return s->rows.front()[u] / s->rows.front()[w];
+}
+
+/// The cone wall's vertical force on the bed over the bed's weight, at the last output
+/// before the gas starts (the settled bed: the share of the weight the inclined wall
+/// carries through the particles).
+double cone_wall_load_fraction(const CaseResult& r, double start_time) {
+  const Series* s = find_series(r, "wall_forces");
+  const double weight = metric_or_nan(r, "bed_mass") * 9.81;
+  if (s == nullptr || !(weight > 0)) return NAN;
+  const int v = column_or_minus(*s, "cone_vertical [N]");
+  if (v < 0) return NAN;
+  double best = NAN;
+  for (const auto& row : s->rows)
+    if (row[0] <= start_time + 1e-12) best = row[v];
+  return best / weight;
+}
+
 const std::vector<std::string> kRunMetrics = {"u_ms_defluidization",
                                               "u_ms_fluidization_peak",
                                               "u_mb",
@@ -107,7 +149,9 @@ const std::vector<std::string> kRunMetrics = {"u_ms_defluidization",
                                               "settled_bed_voidage",
                                               "settled_bulk_density",
                                               "plateau_over_weight",
-                                              "bed_mass"};
+                                              "bed_mass",
+                                              "packed_pressure_drop_over_weight",
+                                              "cone_wall_load_fraction"};
 
 struct ConditionResult {
   Condition c;
@@ -222,20 +266,28 @@ CaseResult analyse(const AnalysisInput& in) {
     if (!c) throw InputError("conical_ums: case id '" + case_id + "' names no condition");
     ConditionResult cr;
     cr.c = *c;
-    for (const auto& name : kRunMetrics) {
-      std::vector<double> x;
-      for (const auto& run : runs) x.push_back(metric_or_nan(in.runs.at(run), name));
-      cr.stat[name] = stat_of(x);
-    }
     const auto& run0 = runs.front();
     const io::Case k = io::load_case_file(in.run_dirs.at(run0).parent_path() / (run0 + ".toml"));
+    for (const auto& name : kRunMetrics) {
+      std::vector<double> x;
+      for (const auto& run : runs) {
+        const CaseResult& rr = in.runs.at(run);
+        if (name == "packed_pressure_drop_over_weight")
+          x.push_back(packed_pressure_drop_over_weight(rr));
+        else if (name == "cone_wall_load_fraction")
+          x.push_back(cone_wall_load_fraction(rr, k.gas.start_time));
+        else
+          x.push_back(metric_or_nan(rr, name));
+      }
+      cr.stat[name] = stat_of(x);
+    }
     cr.semi_analytic_ums = semi_analytic_ums(k, cr.stat["settled_bed_voidage"].mean,
                                              cr.stat["settled_bed_height"].mean, &cr.drag_scale);
     conds.push_back(std::move(cr));
   }
   std::sort(conds.begin(), conds.end(), [](const ConditionResult& a, const ConditionResult& b) {
-    return std::tie(a.c.psd, a.c.bond, a.c.height_mm, a.c.cells_x) <
-           std::tie(b.c.psd, b.c.bond, b.c.height_mm, b.c.cells_x);
+    return std::tie(a.c.psd, a.c.bond, a.c.height_mm, a.c.cells_x, a.c.sector_deg) <
+           std::tie(b.c.psd, b.c.bond, b.c.height_mm, b.c.cells_x, b.c.sector_deg);
   });
 
   // Per condition, beside the paper.
@@ -248,7 +300,7 @@ CaseResult analyse(const AnalysisInput& in) {
   std::map<std::string, std::string> col_label;
   std::vector<std::string> col_order;
   for (const auto& cr : conds) {
-    if (cr.c.cells_x != 0) continue;  // grid-study variants: below
+    if (cr.c.variant()) continue;  // grid- and sector-study variants: below
     const Condition& c = cr.c;
     const int hi = height_index(c.height_mm);
     const std::string tag = fmt::format("{}_h{}mm", column_key(c), c.height_mm);
@@ -288,7 +340,9 @@ CaseResult analyse(const AnalysisInput& in) {
                                                           {"hysteresis_area_over_weight", "1"},
                                                           {"bed_expansion_max", "1"},
                                                           {"settled_bed_height", "m"},
-                                                          {"settled_bed_voidage", "1"}}) {
+                                                          {"settled_bed_voidage", "1"},
+                                                          {"packed_pressure_drop_over_weight", "1"},
+                                                          {"cone_wall_load_fraction", "1"}}) {
       const Stat& s = cr.stat.at(m);
       r.metrics.push_back(
           results::info(m + "_" + tag, s.mean, unit,
@@ -347,14 +401,14 @@ CaseResult analyse(const AnalysisInput& in) {
   // Trends (vv-plan table), on the seed means, with their resolution.
   auto find = [&](const std::string& psd, int bond, int h) -> const ConditionResult* {
     for (const auto& cr : conds)
-      if (cr.c.cells_x == 0 && cr.c.psd == psd && cr.c.bond == bond && cr.c.height_mm == h)
+      if (!cr.c.variant() && cr.c.psd == psd && cr.c.bond == bond && cr.c.height_mm == h)
         return &cr;
     return nullptr;
   };
   std::vector<std::pair<std::string, int>> columns;
   for (const auto& cr : conds)
-    if (cr.c.cells_x == 0 && std::find(columns.begin(), columns.end(),
-                                       std::make_pair(cr.c.psd, cr.c.bond)) == columns.end())
+    if (!cr.c.variant() && std::find(columns.begin(), columns.end(),
+                                     std::make_pair(cr.c.psd, cr.c.bond)) == columns.end())
       columns.emplace_back(cr.c.psd, cr.c.bond);
   for (const auto& [psd, bond] : columns) {
     std::vector<const ConditionResult*> by_h;
@@ -390,6 +444,7 @@ CaseResult analyse(const AnalysisInput& in) {
   std::vector<std::pair<double, double>> grid;  // (h = (cell area)^(1/2) [m], u_ms)
   for (const auto& cr : conds) {
     const Condition& c = cr.c;
+    if (c.sector_deg != 0) continue;
     if (c.cells_x == 0 && !std::any_of(conds.begin(), conds.end(), [&](const ConditionResult& o) {
           return o.c.cells_x != 0 && o.c.psd == c.psd && o.c.bond == c.bond &&
                  o.c.height_mm == c.height_mm;
@@ -422,6 +477,37 @@ CaseResult analyse(const AnalysisInput& in) {
                                         "1: the three solutions oscillate (s < 0)"));
     } catch (const InputError& e) {
       r.metrics.push_back(results::info("grid_gci_computed", 0, "1", e.what()));
+    }
+  }
+
+  // Sector study: the campaign's 90 deg sector against the -cone360 variant.
+  for (const auto& full : conds) {
+    if (full.c.sector_deg == 0) continue;
+    const ConditionResult* sector = nullptr;
+    for (const auto& o : conds)
+      if (!o.c.variant() && o.c.psd == full.c.psd && o.c.bond == full.c.bond &&
+          o.c.height_mm == full.c.height_mm)
+        sector = &o;
+    if (sector == nullptr) continue;
+    for (const auto& [m, what] : std::vector<std::pair<std::string, std::string>>{
+             {"packed_pressure_drop_over_weight", "packed Delta P / (W/A) at the first ramp level"},
+             {"cone_wall_load_fraction", "cone wall's vertical force / bed weight, settled bed"},
+             {"u_ms_defluidization", "u_ms, defluidization branch"},
+             {"settled_bed_voidage", "settled bed voidage"}}) {
+      const Stat& a = sector->stat.at(m);
+      const Stat& b = full.stat.at(m);
+      const double diff = (a.mean - b.mean) / b.mean;
+      const double se = std::hypot(a.se(), b.se()) / std::abs(b.mean);
+      r.metrics.push_back(results::info(
+          "sector_vs_full_" + m, diff, "1",
+          fmt::format("{}: (sector - full) / full; sector {:.4g} (sd {:.2g}), full cone {:.4g} "
+                      "(sd {:.2g}), {} and {} seeds",
+                      what, a.mean, a.sd, b.mean, b.sd, a.n, b.n)));
+      r.metrics.push_back(results::info(
+          "sector_vs_full_" + m + "_within_seed_spread",
+          std::isfinite(se) && std::abs(diff) <= 2 * se ? 1.0 : 0.0, "1",
+          fmt::format("1: |difference| within twice its standard error ({:.3g}) over the seeds",
+                      2 * se)));
     }
   }
 

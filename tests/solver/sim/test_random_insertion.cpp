@@ -158,8 +158,9 @@ TEST(RandomInsertion, WeightFractionDrawsMatchTheTableWithinTheSamplingError) {
     double wrong_norm = 0;
     for (std::size_t j = 0; j < k; ++j)
       wrong_norm += s.class_weight_fractions[j] * std::pow(s.class_diameters[j], 3);
-    if (i == 0)
+    if (i == 0) {
       EXPECT_GT(std::abs(w * std::pow(s.class_diameters[0], 3) / wrong_norm - w), 40 * se);
+    }
   }
   const double d32 = 1.0 / [&] {
     double x = 0;
