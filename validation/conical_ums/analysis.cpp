@@ -29,6 +29,7 @@
 #include "solver/io/size_distribution.hpp"
 #include "validation/campaign.hpp"
 #include "validation/reference_values.hpp"
+#include "validation/statement_metrics.hpp"
 
 namespace fbvv::validation {
 namespace {
@@ -202,22 +203,6 @@ double semi_analytic_ums(const io::Case& k, double eps, double h, double* xi_out
   return analysis::ConeFixedBed(in).minimum_spouting_velocity(h).by_pressure_drop;
 }
 
-/// A statement as a metric: judged (reference 1) when the tier reproduces the paper.
-Metric flag(bool judged, std::string name, bool holds, std::string description) {
-  if (!judged)
-    return results::info(std::move(name), holds ? 1.0 : 0.0, "1",
-                         std::move(description) + " (1 = holds; not judged in this tier)");
-  return results::within_abs(std::move(name), holds ? 1.0 : 0.0, 1.0, 0.5, "1",
-                             std::move(description) + " (1 = holds)");
-}
-
-Metric beside(std::string name, double value, double reference, std::string unit,
-              std::string description) {
-  Metric m = results::info(std::move(name), value, std::move(unit), std::move(description));
-  m.reference = reference;
-  return m;
-}
-
 /// An ordering a < b of two seed means: holds, and resolved if b - a exceeds twice the
 /// standard error of the difference (with one seed each: never resolved).
 struct Ordering {
@@ -243,7 +228,7 @@ void chain_trend(const std::vector<const ConditionResult*>& chain, const std::st
     holds = holds && o.holds;
     resolved = resolved && o.resolved;
   }
-  r.metrics.push_back(flag(judged, name, holds, what));
+  r.metrics.push_back(paper_statement(judged, name, holds, what));
   r.metrics.push_back(results::info(
       name + "_resolved", resolved ? 1.0 : 0.0, "1",
       what + ": every step larger than twice its standard error over the seeds (0 with one "
@@ -309,11 +294,11 @@ CaseResult analyse(const AnalysisInput& in) {
     const std::string pcol = paper_column(c);
     const double pap = pcol.empty() ? NAN : paper.value(pcol, hi);
     const double e_exp = (u.mean - exp) / exp, e_pap = (u.mean - pap) / pap;
-    r.metrics.push_back(
-        beside("u_ms_" + tag, u.mean, exp, "m/s",
-               fmt::format("u_ms, defluidization branch, mean of {} seed(s) (sd {:.3g}; {} without "
-                           "u_ms); reference: the experiment (S2 Table 7); paper's CFD-DEM {:.3g}",
-                           u.n, u.sd, u.missing, pap)));
+    r.metrics.push_back(beside_paper(
+        "u_ms_" + tag, u.mean, exp, "m/s",
+        fmt::format("u_ms, defluidization branch, mean of {} seed(s) (sd {:.3g}; {} without "
+                    "u_ms); reference: the experiment (S2 Table 7); paper's CFD-DEM {:.3g}",
+                    u.n, u.sd, u.missing, pap)));
     r.metrics.push_back(results::info("u_ms_error_vs_experiment_" + tag, e_exp, "1",
                                       "(u_ms - experiment) / experiment"));
     r.metrics.push_back(results::info("u_ms_error_vs_paper_" + tag, e_pap, "1",
@@ -348,10 +333,10 @@ CaseResult analyse(const AnalysisInput& in) {
           results::info(m + "_" + tag, s.mean, unit,
                         fmt::format("{}: seed mean (sd {:.3g}, {} seed(s))", m, s.sd, s.n)));
     }
-    r.metrics.push_back(beside("settled_bulk_density_vs_paper_" + tag,
-                               cr.stat.at("settled_bulk_density").mean,
-                               paper.value("bulk_density", hi), "kg/m^3",
-                               "the settled bed's bulk density; reference: S2 Table 1"));
+    r.metrics.push_back(beside_paper("settled_bulk_density_vs_paper_" + tag,
+                                     cr.stat.at("settled_bulk_density").mean,
+                                     paper.value("bulk_density", hi), "kg/m^3",
+                                     "the settled bed's bulk density; reference: S2 Table 1"));
     r.metrics.push_back(results::info("semi_analytic_u_ms_" + tag, cr.semi_analytic_ums, "m/s",
                                       fmt::format("fixed bed at the settled voidage and height, "
                                                   "xi = {:.4g} (docs/cone-fixed-bed.md)",
@@ -384,7 +369,7 @@ CaseResult analyse(const AnalysisInput& in) {
             ? "mre_recomputed_narrow_bo25"
             : fmt::format("mre_recomputed_gaussian_bo{}", std::stoi(key.substr(key.size() - 2)));
     const double paper_mre = paper.value(ref_id) / 100.0;
-    r.metrics.push_back(beside(
+    r.metrics.push_back(beside_paper(
         "mre_vs_experiment_" + key, mre, paper_mre, "1",
         fmt::format("{}: mean |u_ms - experiment| / experiment over {} h0{}; reference: the "
                     "paper's CFD-DEM's MRE over all four, recomputed",

@@ -17,6 +17,7 @@
 #include "solver/analysis/trend_tests.hpp"
 #include "validation/campaign.hpp"
 #include "validation/reference_values.hpp"
+#include "validation/statement_metrics.hpp"
 
 namespace fbvv::validation {
 namespace {
@@ -70,25 +71,6 @@ const std::vector<double>& row_at(const Series& s, double t) {
     return std::abs(a[0] - t) < std::abs(b[0] - t);
   });
   return *it;
-}
-
-/// A statement of the paper as a metric: 1 if it holds. Judged (reference 1) in the
-/// tiers that reproduce the paper's bed; reported only in reduced tiers (smoke), whose
-/// bed is not the paper's.
-Metric flag(bool judged, std::string name, bool holds, std::string description) {
-  if (!judged)
-    return results::info(std::move(name), holds ? 1.0 : 0.0, "1",
-                         std::move(description) + " (1 = holds; not judged in this tier)");
-  return results::within_abs(std::move(name), holds ? 1.0 : 0.0, 1.0, 0.5, "1",
-                             std::move(description) + " (1 = holds)");
-}
-
-Metric beside_paper(std::string name, double value, double paper, std::string unit,
-                    std::string description) {
-  Metric m = results::info(std::move(name), value, std::move(unit),
-                           std::move(description) + fmt::format(" (paper: {:g})", paper));
-  m.reference = paper;
-  return m;
 }
 
 CaseResult analyse(const AnalysisInput& in) {
@@ -193,20 +175,22 @@ CaseResult analyse(const AnalysisInput& in) {
     const bool amp_down = mk_amp.theil_sen_slope < 0 && mk_amp.p_decreasing < 0.05;
     if (id == "case1" || id == "case3") {
       r.metrics.push_back(
-          flag(judged, "dp_mean_decreases_" + id, mean_down,
-               "Fig. 4a: the mean Delta P decreases after t_s (slope < 0, p < 0.05)"));
-      r.metrics.push_back(flag(judged, "dp_amplitude_decreases_" + id, amp_down,
-                               "Fig. 4a: the Delta P fluctuation decreases after t_s "
-                               "(slope < 0, p < 0.05)"));
+          paper_statement(judged, "dp_mean_decreases_" + id, mean_down,
+                          "Fig. 4a: the mean Delta P decreases after t_s (slope < 0, p < 0.05)"));
+      r.metrics.push_back(paper_statement(judged, "dp_amplitude_decreases_" + id, amp_down,
+                                          "Fig. 4a: the Delta P fluctuation decreases after t_s "
+                                          "(slope < 0, p < 0.05)"));
     } else if (id == "control") {
-      r.metrics.push_back(flag(judged, "control_no_decrease", !mean_down && !amp_down,
-                               "no sintering: neither the mean nor the fluctuation of Delta P "
-                               "decreases significantly"));
+      r.metrics.push_back(
+          paper_statement(judged, "control_no_decrease", !mean_down && !amp_down,
+                          "no sintering: neither the mean nor the fluctuation of Delta P "
+                          "decreases significantly"));
     }
   }
-  r.metrics.push_back(flag(judged, "case3_defluidizes_before_case1",
-                           defluidized["case3"] && t_defl["case3"] < t_defl["case1"],
-                           "Section 3.1: t_defl(Case 3) < t_defl(Case 1), Case 3 defluidized"));
+  r.metrics.push_back(
+      paper_statement(judged, "case3_defluidizes_before_case1",
+                      defluidized["case3"] && t_defl["case3"] < t_defl["case1"],
+                      "Section 3.1: t_defl(Case 3) < t_defl(Case 1), Case 3 defluidized"));
 
   // --- Neck area (Fig. 3): Case 3 > Case 1 > Case 2 at every output time with necks.
   Series necks{"neck_area_all", {"t [s]", "case1 [m^2]", "case2 [m^2]", "case3 [m^2]"}, {}};
@@ -225,10 +209,11 @@ CaseResult analyse(const AnalysisInput& in) {
     }
     r.metrics.push_back(results::info("neck_area_times_compared", compared, "1",
                                       "output times after t_s with necks in all three cases"));
-    r.metrics.push_back(flag(judged, "neck_area_order", compared > 0 && ordered == compared,
-                             fmt::format("Fig. 3: mean neck area Case 3 > 1 > 2 at every compared "
-                                         "time ({} of {})",
-                                         ordered, compared)));
+    r.metrics.push_back(
+        paper_statement(judged, "neck_area_order", compared > 0 && ordered == compared,
+                        fmt::format("Fig. 3: mean neck area Case 3 > 1 > 2 at every compared "
+                                    "time ({} of {})",
+                                    ordered, compared)));
   }
 
   // --- At the analysis time: Table 2, Fig. 8, Table 3, dead zones.
@@ -284,28 +269,30 @@ CaseResult analyse(const AnalysisInput& in) {
                                     at["control"]["contacts_total [1]"], "1",
                                     "contact points without sintering"));
   auto v = [&](const std::string& id, const char* col) { return at[id][col]; };
-  r.metrics.push_back(flag(judged, "contact_points_order",
-                           v("case2", "contacts_total [1]") < v("case1", "contacts_total [1]") &&
-                               v("case1", "contacts_total [1]") < v("case3", "contacts_total [1]"),
-                           "Table 2: total contact points Case 2 < 1 < 3"));
+  r.metrics.push_back(
+      paper_statement(judged, "contact_points_order",
+                      v("case2", "contacts_total [1]") < v("case1", "contacts_total [1]") &&
+                          v("case1", "contacts_total [1]") < v("case3", "contacts_total [1]"),
+                      "Table 2: total contact points Case 2 < 1 < 3"));
   auto frac = [&](const std::string& id) {
     const double t = v(id, "contacts_total [1]");
     return t > 0 ? v(id, "contacts_physical_only [1]") / t : 0.0;
   };
-  r.metrics.push_back(flag(judged, "physical_fraction_case2_highest",
-                           frac("case2") > frac("case1") && frac("case2") > frac("case3"),
-                           "Table 2: Case 2 has the largest physical-only fraction"));
   r.metrics.push_back(
-      flag(judged, "agglomerates_case1_fewest",
-           v("case1", "true_agglomerates [1]") < v("case2", "true_agglomerates [1]") &&
-               v("case1", "true_agglomerates [1]") < v("case3", "true_agglomerates [1]"),
-           "Fig. 8a: Case 1 has the fewest agglomerates"));
-  r.metrics.push_back(flag(judged, "bonds_case3_highest",
-                           v("case3", "mean_bonds_per_particle_3_100 [1]") >
-                                   v("case1", "mean_bonds_per_particle_3_100 [1]") &&
-                               v("case3", "mean_bonds_per_particle_3_100 [1]") >
-                                   v("case2", "mean_bonds_per_particle_3_100 [1]"),
-                           "Table 3: Case 3 has the most bonds per particle"));
+      paper_statement(judged, "physical_fraction_case2_highest",
+                      frac("case2") > frac("case1") && frac("case2") > frac("case3"),
+                      "Table 2: Case 2 has the largest physical-only fraction"));
+  r.metrics.push_back(
+      paper_statement(judged, "agglomerates_case1_fewest",
+                      v("case1", "true_agglomerates [1]") < v("case2", "true_agglomerates [1]") &&
+                          v("case1", "true_agglomerates [1]") < v("case3", "true_agglomerates [1]"),
+                      "Fig. 8a: Case 1 has the fewest agglomerates"));
+  r.metrics.push_back(paper_statement(judged, "bonds_case3_highest",
+                                      v("case3", "mean_bonds_per_particle_3_100 [1]") >
+                                              v("case1", "mean_bonds_per_particle_3_100 [1]") &&
+                                          v("case3", "mean_bonds_per_particle_3_100 [1]") >
+                                              v("case2", "mean_bonds_per_particle_3_100 [1]"),
+                                      "Table 3: Case 3 has the most bonds per particle"));
 
   // --- Series and figures of the report section.
   r.series.push_back(dp_all);
