@@ -55,6 +55,16 @@ void map_cells(const results::Series& s, const results::PlotLine& line, PlotScri
   for (const auto& row : s.rows)
     if (std::isfinite(row[iv]) && std::isfinite(row[ix]) && std::isfinite(row[iy]))
       script.colorbar_max = std::max(script.colorbar_max, row[iv]);
+  double top = -std::numeric_limits<double>::infinity();
+  for (const auto& row : s.rows)
+    if (std::isfinite(row[iv]) && std::isfinite(row[iy]) && row[iv] >= 0.02 * script.colorbar_max &&
+        row[iv] > 0)
+      top = std::max(top, row[iy] + 0.5 * dy);
+  if (std::isfinite(top)) {
+    const double shown = std::max(2 * top, top + 4 * dy);
+    script.map_occupied_top =
+        std::isfinite(script.map_occupied_top) ? std::max(script.map_occupied_top, shown) : shown;
+  }
 }
 
 }  // namespace
@@ -121,6 +131,8 @@ std::string gnuplot_script(const PlotScript& p) {
          "0.5 '#41b6c4', 0.625 '#1d91c0', 0.75 '#225ea8', 0.875 '#253494', 1 '#081d58')\n";
     const double top = std::isfinite(p.colorbar_max) && p.colorbar_max > 0 ? p.colorbar_max : 1;
     s += fmt::format("set cbrange [0:{:.17g}]\nset colorbox\nset grid back\n", top);
+    if (std::isfinite(p.map_occupied_top))
+      s += fmt::format("set yrange [*:{:.17g}]\n", p.map_occupied_top);
     if (!p.colorbar_label.empty()) s += "set cblabel " + gnuplot_string(p.colorbar_label) + "\n";
   }
   s += "plot ";

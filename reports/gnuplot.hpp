@@ -5,6 +5,7 @@
 // command, read a pipe or write outside the report folder.
 #pragma once
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct PlotScript {
     double half_cell_x = 0, half_cell_y = 0;
   };
   std::vector<Line> lines;
+  /// With map lines: the top of the occupied cells (value >= 2 % of the largest) [axis
+  /// units]; the figure's y range ends at twice it (at least four cells above), so a
+  /// shallow bed in a tall vessel is not a strip at the bottom. NaN: autoscale.
+  double map_occupied_top = std::numeric_limits<double>::quiet_NaN();
   /// With map lines: the colour bar's label (the value column) and its range [0, max]
   /// (max <= 0 or non-finite: [0, 1]).
   std::string colorbar_label;

@@ -82,6 +82,12 @@ TEST(MapPlot, RendersAHeatMapWithColourBarAndOutline) {
   EXPECT_NE(gp.find("set cbrange [0:0.55000000000000004]"), std::string::npos) << gp;
   EXPECT_NE(gp.find("set cblabel 'solid_fraction [1]'"), std::string::npos) << gp;
   EXPECT_NE(gp.find("set colorbox"), std::string::npos) << gp;
+  // The y range ends at twice the top of the occupied cells (value >= 2 % of the largest:
+  // the top row's cells at i >= 1, top 12 mm): 24 mm.
+  const std::regex yrange(R"(set yrange \[\*:([-+.0-9eE]+)\])");
+  std::smatch top;
+  ASSERT_TRUE(std::regex_search(gp, top, yrange)) << gp;
+  EXPECT_NEAR(std::stod(top[1].str()), 24e-3, 1e-15);
   // One box per cell: half widths 0.75 mm and 1 mm (from differences of the centres:
   // to rounding); the outline after (on top).
   const std::regex boxes(R"(using 1:2:\(([-+.0-9eE]+)\):\(([-+.0-9eE]+)\):3 with boxxyerror)");
