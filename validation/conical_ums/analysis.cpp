@@ -69,6 +69,13 @@ std::optional<Condition> parse_condition(const std::string& id) {
   return c;
 }
 
+/// "mean of n seeds (sd x)" or "one seed", for descriptions.
+std::string seeds_text(int n, double sd) {
+  return n > 1    ? fmt::format("mean of {} seeds (sd {:.3g})", n, sd)
+         : n == 1 ? std::string("one seed")
+                  : std::string("no seed");
+}
+
 /// Mean, standard deviation and count of the finite values.
 struct Stat {
   double mean = NAN, sd = NAN;
@@ -296,9 +303,9 @@ CaseResult analyse(const AnalysisInput& in) {
     const double e_exp = (u.mean - exp) / exp, e_pap = (u.mean - pap) / pap;
     r.metrics.push_back(beside_paper(
         "u_ms_" + tag, u.mean, exp, "m/s",
-        fmt::format("u_ms, defluidization branch, mean of {} seed(s) (sd {:.3g}; {} without "
-                    "u_ms); reference: the experiment (S2 Table 7); paper's CFD-DEM {:.3g}",
-                    u.n, u.sd, u.missing, pap)));
+        fmt::format("u_ms, defluidization branch, {} ({} without u_ms); reference: the "
+                    "experiment (S2 Table 7); paper's CFD-DEM {:.3g}",
+                    seeds_text(u.n, u.sd), u.missing, pap)));
     r.metrics.push_back(results::info("u_ms_error_vs_experiment_" + tag, e_exp, "1",
                                       "(u_ms - experiment) / experiment"));
     r.metrics.push_back(results::info("u_ms_error_vs_paper_" + tag, e_pap, "1",
@@ -329,9 +336,8 @@ CaseResult analyse(const AnalysisInput& in) {
                                                           {"packed_pressure_drop_over_weight", "1"},
                                                           {"cone_wall_load_fraction", "1"}}) {
       const Stat& s = cr.stat.at(m);
-      r.metrics.push_back(
-          results::info(m + "_" + tag, s.mean, unit,
-                        fmt::format("{}: seed mean (sd {:.3g}, {} seed(s))", m, s.sd, s.n)));
+      r.metrics.push_back(results::info(m + "_" + tag, s.mean, unit,
+                                        fmt::format("{}: {}", m, seeds_text(s.n, s.sd))));
     }
     r.metrics.push_back(beside_paper("settled_bulk_density_vs_paper_" + tag,
                                      cr.stat.at("settled_bulk_density").mean,
