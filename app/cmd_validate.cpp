@@ -83,7 +83,9 @@ CommandBody register_validate(CLI::App& app) {
       "already complete for the same case text and build are skipped, so an interrupted "
       "campaign resumes. Exit 1 if a check against the paper fails.");
   sub->add_option("campaign", opts->campaign, "campaign name (e.g. kuwagi2000)");
-  sub->add_option("--tier", opts->tier, "smoke | standard | full (see --list)")
+  sub->add_option("--tier", opts->tier,
+                  "the tier: smoke, standard, full, or a campaign's own (--list shows each "
+                  "campaign's tiers)")
       ->capture_default_str();
   sub->add_option("-o,--output", opts->output,
                   "results root, a parent: the campaign writes <root>/<name>/<tier>/<case>/ "
