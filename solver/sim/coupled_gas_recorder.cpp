@@ -5,9 +5,9 @@
 
 #include "common/error.hpp"
 #include "results/metric_builders.hpp"
-#include "solver/analysis/cone_bed_packing.hpp"
 #include "solver/analysis/ramp_hysteresis.hpp"
 #include "solver/analysis/ums_extraction.hpp"
+#include "solver/sim/bed_packing.hpp"
 
 namespace fbvv::sim {
 
@@ -29,13 +29,7 @@ CoupledGasRecorder::CoupledGasRecorder(const io::Case& c, dem::DemSystem& dem)
 }
 
 double CoupledGasRecorder::bed_height() const {
-  const dem::ParticleStore& ps = dem_->particles();
-  double mean_d = 0;
-  for (double R : ps.radius) mean_d += 2 * R;
-  mean_d /= static_cast<double>(ps.size());
-  return analysis::cone_bed_packing(cone_, sector_fraction_, ps.position, ps.radius, ps.mass,
-                                    0.5 * mean_d)
-      .height;
+  return bed_packing(cone_, sector_fraction_, dem_->particles()).height;
 }
 
 void CoupledGasRecorder::step() {

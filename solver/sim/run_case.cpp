@@ -11,10 +11,10 @@
 
 #include "results/atomic_dir.hpp"
 #include "results/metric_builders.hpp"
-#include "solver/analysis/cone_bed_packing.hpp"
 #include "solver/io/resource_estimate.hpp"
 #include "solver/io/vtk_writer.hpp"
 #include "solver/sim/agglomerate_snapshot.hpp"
+#include "solver/sim/bed_packing.hpp"
 #include "solver/sim/build_system.hpp"
 #include "solver/sim/coupled_gas_recorder.hpp"
 #include "solver/sim/dem_outputs.hpp"
@@ -212,11 +212,7 @@ void add_outlet_results(const dem::DemSystem& sys, results::CaseResult& r) {
 void add_settled_bed_results(const io::Case& c, const dem::DemSystem& sys, results::CaseResult& r) {
   const dem::ParticleStore& ps = sys.particles();
   if (ps.size() == 0) return;
-  double mean_d = 0;
-  for (double R : ps.radius) mean_d += 2 * R;
-  mean_d /= static_cast<double>(ps.size());
-  const auto p = analysis::cone_bed_packing(c.cone.geometry, c.cone.sector_angle_deg / 360.0,
-                                            ps.position, ps.radius, ps.mass, 0.5 * mean_d);
+  const auto p = bed_packing(c.cone.geometry, c.cone.sector_angle_deg / 360.0, ps);
   const std::string when = c.gas.enabled ? "when the gas starts (gas.start_time)" : "at end_time";
   r.metrics.push_back(
       results::info("settled_bed_height", p.height, "m",
