@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -16,19 +15,12 @@
 #include "solver/io/case_file.hpp"
 #include "solver/sim/progress.hpp"
 #include "solver/sim/run_case.hpp"
+#include "toml_input/hardened_toml.hpp"
 #include "validation/campaign_lock.hpp"
 
 namespace fbvv::validation {
 namespace fs = std::filesystem;
 namespace {
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open file", p.string()));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// The table of "dotted.key" = value overrides at `key` of `t` (empty when absent).
 io::TomlValue read_overrides(io::TableReader& t, std::string_view key) {
@@ -91,7 +83,7 @@ CampaignDefinition load_campaign(const fs::path& folder) {
   std::error_code ec;
   if (!fs::exists(file, ec))
     throw InputError(fmt::format("{}: no such campaign definition", file.string()));
-  const std::string text = read_file(file);
+  const std::string text = toml_input::read_input_file(file, "campaign definition");
   const io::TomlValue doc = io::parse_toml(text, file.string());
   io::SourceMap sources(file.string());
   io::TableReader root(doc, "", sources);
@@ -204,7 +196,7 @@ std::vector<CampaignRun> CampaignDefinition::runs(const CampaignTier& tier) cons
 
 std::string case_text(const CampaignDefinition& d, const CampaignTier& tier, const CampaignCase& c,
                       std::optional<std::int64_t> seed) {
-  const std::string base = read_file(d.base_case);
+  const std::string base = toml_input::read_input_file(d.base_case, "campaign base case");
   io::TomlValue doc = io::parse_toml(base, d.base_case.string());
   const std::string where = (d.folder / "campaign.toml").string();
   for (const auto& [k, v] : tier.overrides.as_table())

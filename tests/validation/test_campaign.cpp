@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -204,6 +206,24 @@ TEST(Campaign, ATierNamingAnUnknownCaseOrABadSeedIsRefused) {
       EXPECT_THAT(e.what(), HasSubstr("campaign.toml"));
     }
   }
+  fs::remove_all(dir);
+}
+
+TEST(Campaign, AFifoOrAFolderAsCampaignDefinitionIsRefusedWithoutBlocking) {
+  const fs::path dir = fs::temp_directory_path() / "fbvv-test-campaign-fifo";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(::mkfifo((dir / "campaign.toml").c_str(), 0600), 0);
+  try {
+    load_campaign(dir);  // opening a FIFO for reading would wait for a writer forever
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("campaign.toml"));
+    EXPECT_THAT(e.what(), HasSubstr("FIFO"));
+  }
+  fs::remove(dir / "campaign.toml");
+  fs::create_directories(dir / "campaign.toml");
+  EXPECT_THROW(load_campaign(dir), InputError);
   fs::remove_all(dir);
 }
 
