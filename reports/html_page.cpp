@@ -44,6 +44,7 @@ tr.fail td { background: #fff5f5; }
 figure { display: inline-block; margin: .8em 1.2em .8em 0; max-width: 100%; }
 figure img { max-width: 100%; width: 720px; border: 1px solid #d0d7de; background: white; }
 figcaption { font-size: .9em; color: #59636e; }
+caption { caption-side: top; text-align: left; font-weight: 600; padding: .3em 0; }
 code { background: #f6f8fa; padding: .1em .3em; border-radius: .3em; word-break: break-all; }
 .description { white-space: pre-wrap; }
 )";
@@ -113,6 +114,22 @@ void metric_table(const results::CaseResult& r, std::string& s) {
   s += "</table>\n";
 }
 
+/// The case's own tables (e.g. a paper's table beside the simulated one), before its metrics.
+void case_tables(const results::CaseResult& r, std::string& s) {
+  for (const auto& t : r.tables) {
+    s += "<table class=\"case-table\">\n<caption>" + h(t.title) + "</caption>\n<tr>";
+    for (const auto& c : t.columns) s += "<th>" + h(c) + "</th>";
+    s += "</tr>\n";
+    for (const auto& row : t.rows) {
+      s += "<tr>";
+      for (const auto& c : row) s += "<td>" + h(c) + "</td>";
+      s += "</tr>\n";
+    }
+    s += "</table>\n";
+    if (!t.note.empty()) s += "<p class=\"note\">" + h(t.note) + "</p>\n";
+  }
+}
+
 void figures(const ReportModel& m, const CaseReport& c, std::string& s) {
   if (c.figures.empty()) return;
   s += "<h3>Figures</h3>\n";
@@ -168,6 +185,7 @@ std::string html_page(const ReportModel& m) {
     s += fmt::format("<section id=\"{}\">\n<h2>{} / {} &mdash; {} {}</h2>\n", h(c.anchor),
                      h(r.suite), h(r.case_id), h(r.title), verdict_badge(r.verdict()));
     if (!r.description.empty()) s += "<p class=\"description\">" + h(r.description) + "</p>\n";
+    case_tables(r, s);
     metric_table(r, s);
     figures(m, c, s);
     provenance(c, s);

@@ -67,6 +67,19 @@ std::string markdown_page(const ReportModel& m) {
     s += fmt::format("\n## {} / {} — {} ({})\n\n", md(r.suite), md(r.case_id), md(r.title),
                      verdict_word(r.verdict()));
     if (!r.description.empty()) s += markdown_escape(r.description, true) + "\n\n";
+    for (const auto& t : r.tables) {
+      s += "**" + md(t.title) + "**\n\n|";
+      for (const auto& col : t.columns) s += " " + md(col) + " |";
+      s += "\n|";
+      for (std::size_t i = 0; i < t.columns.size(); ++i) s += "---|";
+      s += "\n";
+      for (const auto& row : t.rows) {
+        s += "|";
+        for (const auto& cell : row) s += " " + md(cell) + " |";
+        s += "\n";
+      }
+      s += t.note.empty() ? "\n" : "\n" + md(t.note) + "\n\n";
+    }
     if (r.metrics.empty()) {
       s += "This case reported no metric, so it fails.\n";
     } else {

@@ -89,6 +89,18 @@ Json to_json(const CaseResult& r) {
     }
     j["plots"].push_back(std::move(jp));
   }
+  if (!r.tables.empty()) {
+    j["tables"] = Json::array();
+    for (const auto& t : r.tables) {
+      Json jt = Json::object();
+      jt["name"] = t.name;
+      jt["title"] = t.title;
+      jt["columns"] = t.columns;
+      jt["rows"] = t.rows;
+      jt["note"] = t.note;
+      j["tables"].push_back(std::move(jt));
+    }
+  }
   return j;
 }
 
@@ -251,7 +263,7 @@ CaseResult read_case_result(const fs::path& dir) {
   if (!j.is_object()) throw InputError(path.string() + ": expected a JSON object at the top");
   rd.only_keys(j, "",
                {"schema", "suite", "case", "title", "description", "provenance", "wall_time_s",
-                "metrics", "series", "plots"});
+                "metrics", "series", "plots", "tables"});
   const std::string schema = rd.string(j, "", "schema");
   if (schema != schema_version)
     rd.fail("schema", "'" + schema + "' is not supported (expected '" + schema_version + "')");
@@ -336,6 +348,37 @@ CaseResult read_case_result(const fs::path& dir) {
       plot.lines.push_back(std::move(line));
     }
     r.plots.push_back(std::move(plot));
+  }
+
+  if (j.contains("tables")) {
+    const Json& jts = rd.array(j, "", "tables");
+    for (std::size_t i = 0; i < jts.size(); ++i) {
+      const std::string key = "tables[" + std::to_string(i) + "]";
+      const Json& jt = jts[i];
+      if (!jt.is_object()) rd.fail(key, "expected an object, got " + StrictReader::kind(jt));
+      rd.only_keys(jt, key, {"name", "title", "columns", "rows", "note"});
+      Table t;
+      t.name = rd.string(jt, key, "name");
+      t.title = rd.string(jt, key, "title");
+      t.note = rd.string(jt, key, "note");
+      auto strings = [&](const Json& a, const std::string& akey) {
+        std::vector<std::string> out;
+        for (std::size_t c = 0; c < a.size(); ++c) {
+          if (!a[c].is_string()) rd.fail(akey + "[" + std::to_string(c) + "]", "expected a string");
+          out.push_back(a[c].get<std::string>());
+        }
+        return out;
+      };
+      t.columns = strings(rd.array(jt, key, "columns"), key + ".columns");
+      const Json& rows = rd.array(jt, key, "rows");
+      for (std::size_t row = 0; row < rows.size(); ++row) {
+        const std::string rkey = key + ".rows[" + std::to_string(row) + "]";
+        if (!rows[row].is_array())
+          rd.fail(rkey, "expected an array, got " + StrictReader::kind(rows[row]));
+        t.rows.push_back(strings(rows[row], rkey));
+      }
+      r.tables.push_back(std::move(t));
+    }
   }
 
   // Names, references between plots and series, columns: before touching any CSV.

@@ -45,6 +45,16 @@ struct Series {
   std::vector<std::vector<double>> rows;
 };
 
+/// A table of text cells for the report (e.g. a paper's table beside the simulated one):
+/// pre-formatted by its producer, shown as written. Not read by the gate.
+struct Table {
+  std::string name;                            ///< unique within its case, an identifier
+  std::string title;                           ///< caption
+  std::vector<std::string> columns;            ///< header cells
+  std::vector<std::vector<std::string>> rows;  ///< each as wide as columns
+  std::string note;                            ///< one paragraph under the table (may be empty)
+};
+
 /// One curve of a plot: columns of a series.
 struct PlotLine {
   std::string series;           ///< Series::name
@@ -96,6 +106,7 @@ struct CaseResult {
   std::vector<Metric> metrics;
   std::vector<Series> series;
   std::vector<Plot> plots;
+  std::vector<Table> tables;  ///< optional in metrics.json ("tables")
 
   /// fail if any metric fails or if there is no metric; pass otherwise.
   Verdict verdict() const;

@@ -86,6 +86,29 @@ void validate_case_result(const CaseResult& r, const std::string& where) {
                       std::to_string(s.columns.size()) + " columns");
   }
 
+  std::set<std::string> table_names;
+  for (std::size_t i = 0; i < r.tables.size(); ++i) {
+    const auto& t = r.tables[i];
+    const std::string key = "tables[" + std::to_string(i) + "]";
+    check_identifier(t.name, where, key + ".name", false);
+    if (!table_names.insert(t.name).second)
+      violation(where, key + ".name", "duplicate table name '" + t.name + "'");
+    if (t.columns.empty()) violation(where, key + ".columns", "a table needs columns");
+    if (t.columns.size() > max_table_columns)
+      violation(where, key + ".columns",
+                std::to_string(t.columns.size()) + " columns (at most " +
+                    std::to_string(max_table_columns) + ")");
+    if (t.rows.size() > max_table_rows)
+      violation(
+          where, key + ".rows",
+          std::to_string(t.rows.size()) + " rows (at most " + std::to_string(max_table_rows) + ")");
+    for (std::size_t row = 0; row < t.rows.size(); ++row)
+      if (t.rows[row].size() != t.columns.size())
+        violation(where, key + ".rows[" + std::to_string(row) + "]",
+                  std::to_string(t.rows[row].size()) + " cells for " +
+                      std::to_string(t.columns.size()) + " columns");
+  }
+
   std::set<std::string> plot_names;
   for (std::size_t i = 0; i < r.plots.size(); ++i) {
     const auto& p = r.plots[i];

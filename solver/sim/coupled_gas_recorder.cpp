@@ -1,6 +1,7 @@
 // Coupled gas run recorder (coupled_gas_recorder.hpp).
 #include "solver/sim/coupled_gas_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.hpp"
@@ -45,6 +46,9 @@ void CoupledGasRecorder::step() {
   ++steps_;
   iterations_ += report.iterations;
   if (!report.converged) ++unconverged_;
+  const long clamped = gas_.coupler().voidage().clamped_cells;
+  if (clamped > 0) ++clamped_steps_;
+  clamped_cells_max_ = std::max(clamped_cells_max_, clamped);
   last_dp_ = gas_.pressure_drop();
   maps_.after_step();
   const double t = gas_.coupler().time();
@@ -69,6 +73,12 @@ void CoupledGasRecorder::add_results(results::CaseResult& r) const {
                            "SIMPLEC iterations per gas step"));
   r.metrics.push_back(info("gas_steps_unconverged", double(unconverged_), "1",
                            "gas steps that ended at max_iterations"));
+  r.metrics.push_back(info("voidage_clamped_step_fraction",
+                           steps_ ? double(clamped_steps_) / steps_ : 0.0, "1",
+                           "share of gas steps whose particle-to-cell map raised a cell to "
+                           "the minimum voidage, 0.1 (volume not conserved there)"));
+  r.metrics.push_back(info("voidage_clamped_cells_max", double(clamped_cells_max_), "1",
+                           "most cells raised to the minimum voidage in one gas step"));
   // Second half of the run: mean and standard deviation of Delta P.
   const double t_half = times_.empty() ? 0 : 0.5 * (times_.front() + times_.back());
   double sum = 0, sq = 0;

@@ -38,6 +38,9 @@ class CoupledGasRecorder {
   std::vector<double> times_, dps_;  ///< every gas step (statistics)
   results::Series series_;           ///< sampled every probe_interval
   long iterations_ = 0, unconverged_ = 0, steps_ = 0;
+  /// Gas steps whose voidage map raised a cell to min_voidage, and the most cells raised
+  /// in one step: parcels concentrated beyond what the cells can hold (cells too small).
+  long clamped_steps_ = 0, clamped_cells_max_ = 0;
   // A cone's ramp: the bed height at the end of each level (its expansion).
   const dem::DemSystem* dem_ = nullptr;
   ConeGeometry cone_;

@@ -246,6 +246,37 @@ TEST(Report, WithoutGnuplotThePagesAreStillWritten) {
   EXPECT_TRUE(fs::exists(o.out_dir / "summary.md"));
 }
 
+TEST(Report, CaseTablesShowEscapedBeforeTheMetrics) {
+  ScratchDir tmp;
+  auto r = testing::simple_case("validation/demo", "tables", {testing::metric("m", 1, 1, 0.1)});
+  r.tables.push_back({"table7",
+                      "Table 7 <b>simulated</b>",
+                      {"h0 [cm]", "u_ms | error"},
+                      {{"1.2", "0.43 <script>x</script>"}, {"4.8", "a|b"}},
+                      "note & more"});
+  results::write_case_result(r, tmp.path() / "results" / "tables");
+  ReportOptions o;
+  o.results_dir = tmp.path() / "results";
+  o.out_dir = tmp.path() / "out";
+  std::ostringstream warnings;
+  report_in(tmp.path(), o, warnings);
+  const std::string html = slurp(o.out_dir / "index.html");
+  EXPECT_EQ(html.find("<script>x"), std::string::npos);
+  EXPECT_NE(html.find("<caption>Table 7 &lt;b&gt;simulated&lt;/b&gt;</caption>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>0.43 &lt;script&gt;x&lt;/script&gt;</td>"), std::string::npos);
+  EXPECT_NE(html.find("note &amp; more"), std::string::npos);
+  EXPECT_LT(html.find("case-table"), html.find("<th>metric</th><th>value</th>"));
+  // Markdown: every row of the table has as many separators as its header (3).
+  const std::string md = slurp(o.out_dir / "summary.md");
+  const auto at = md.find("| h0 \\[cm\\] |");
+  ASSERT_NE(at, std::string::npos) << md;
+  std::istringstream lines(md.substr(at));
+  std::string line;
+  for (int i = 0; i < 4 && std::getline(lines, line); ++i)
+    EXPECT_EQ(std::count(line.begin(), line.end(), '|'), 3) << line;
+}
+
 TEST(Report, BadInputIsAnInputError) {
   ScratchDir tmp;
   ReportOptions o;

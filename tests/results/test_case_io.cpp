@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "results/results.hpp"
+#include "results/validate.hpp"
 #include "sample_result.hpp"
 
 namespace fbvv::results {
@@ -339,6 +340,67 @@ TEST(CaseIo, MapPlotRoundTripsWithItsValueColumn) {
     FAIL() << "accepted a map without its value column";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(".value"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CaseIo, TablesRoundTripAndAreOptional) {
+  ScratchDir tmp;
+  CaseResult w = sample_result();
+  w.tables.push_back({"table7",
+                      "Table 7 <as simulated>",
+                      {"h0 [cm]", "u_ms [m/s]"},
+                      {{"1.2", "0.43 (exp. 0.37, +16 %)"}, {"4.8", "—"}},
+                      "a note, with | pipes"});
+  write_case_result(w, tmp.path() / "case");
+  const CaseResult r = read_case_result(tmp.path() / "case");
+  ASSERT_EQ(r.tables.size(), 1u);
+  EXPECT_EQ(r.tables[0].name, "table7");
+  EXPECT_EQ(r.tables[0].title, w.tables[0].title);
+  EXPECT_EQ(r.tables[0].columns, w.tables[0].columns);
+  EXPECT_EQ(r.tables[0].rows, w.tables[0].rows);
+  EXPECT_EQ(r.tables[0].note, w.tables[0].note);
+  // A result without tables writes no "tables" key (files of older builds stay identical).
+  write_case_result(sample_result(), tmp.path() / "plain");
+  EXPECT_EQ(slurp(tmp.path() / "plain" / "metrics.json").find("\"tables\""), std::string::npos);
+  EXPECT_TRUE(read_case_result(tmp.path() / "plain").tables.empty());
+}
+
+TEST(CaseIo, MalformedTablesAreNamed) {
+  ScratchDir tmp;
+  auto refused = [&](CaseResult w, const std::string& key) {
+    try {
+      write_case_result(w, tmp.path() / "bad");
+      ADD_FAILURE() << "wrote a result with a bad table (" << key << ")";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(tmp.path() / "bad"));
+  };
+  CaseResult w = sample_result();
+  w.tables.push_back({"t", "T", {"a", "b"}, {{"1", "2"}, {"3"}}, ""});
+  refused(w, "tables[0].rows[1]");
+  w.tables[0] = {"t", "T", {}, {}, ""};
+  refused(w, "tables[0].columns");
+  w.tables[0] = {"t", "T", {"a"}, {}, ""};
+  w.tables.push_back(w.tables[0]);
+  refused(w, "tables[1].name");
+  w.tables.pop_back();
+  w.tables[0].rows.assign(max_table_rows + 1, {"x"});
+  refused(w, "tables[0].rows");
+  // On reading: a cell that is not a string.
+  w.tables[0] = {"t", "T", {"a"}, {{"cell-x"}}, ""};
+  write_case_result(w, tmp.path() / "case");
+  const fs::path json = tmp.path() / "case" / "metrics.json";
+  std::string text = slurp(json);
+  const auto at = text.find("\"cell-x\"");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, 8, "1.5");
+  spit(json, text);
+  try {
+    read_case_result(tmp.path() / "case");
+    FAIL() << "accepted a numeric table cell";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tables[0].rows[0][0]"), std::string::npos) << e.what();
   }
 }
 
