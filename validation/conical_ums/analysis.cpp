@@ -242,6 +242,75 @@ void chain_trend(const std::vector<const ConditionResult*>& chain, const std::st
              "seed, or where the noise could flip it)"));
 }
 
+/// One simulated cell of Tables 7-8: u_ms over the seeds beside the experiment and S2.
+struct TableCell {
+  Stat u;
+  double experiment = NAN, paper = NAN;
+};
+
+std::string percent(double x) {
+  return std::isfinite(x) ? fmt::format("{:+.1f} %", 100 * x) : std::string("—");
+}
+
+/// "0.372 ± 0.004 (S2 0.36)" and "+0.5 % / +3.3 %" for one cell; "not run" when absent.
+std::pair<std::string, std::string> table_cells(const TableCell* t) {
+  if (t == nullptr || !std::isfinite(t->u.mean)) return {"not run", ""};
+  std::string v = t->u.n > 1 ? fmt::format("{:.3f} ± {:.3f}", t->u.mean, t->u.sd)
+                             : fmt::format("{:.3f}", t->u.mean);
+  if (std::isfinite(t->paper)) v += fmt::format(" (S2 {:.2f})", t->paper);
+  return {v, percent((t->u.mean - t->experiment) / t->experiment) + " / " +
+                 percent((t->u.mean - t->paper) / t->paper)};
+}
+
+/// S2's Table 7 or 8 with this campaign's u_ms: a row per h0 (experiment, then per column
+/// the simulated value with S2's and the errors vs the experiment and vs S2), a last row
+/// of MREs over the h0 simulated.
+results::Table tables_7_8(const std::string& name, const std::string& title,
+                          const std::vector<std::string>& keys,
+                          const std::map<std::string, std::string>& labels,
+                          const std::map<std::pair<std::string, int>, TableCell>& cells,
+                          const ReferenceValues& paper, const std::string& note) {
+  results::Table t{name, title, {"h0 [cm]", "experiment [m/s]"}, {}, note};
+  for (const auto& k : keys) {
+    t.columns.push_back(labels.at(k) + ": u_ms [m/s] (S2)");
+    t.columns.push_back("error vs experiment / vs S2");
+  }
+  std::map<std::string, std::vector<double>> e_exp, e_pap;
+  for (std::size_t hi = 0; hi < kHeightsMm.size(); ++hi) {
+    std::vector<std::string> row{fmt::format("{:.1f}", kHeightsMm[hi] / 10.0),
+                                 fmt::format("{:.2f}", paper.value("ums_experiment", hi))};
+    for (const auto& k : keys) {
+      const auto it = cells.find({k, kHeightsMm[hi]});
+      const TableCell* c = it == cells.end() ? nullptr : &it->second;
+      const auto [v, e] = table_cells(c);
+      row.push_back(v);
+      row.push_back(e);
+      if (c && std::isfinite(c->u.mean)) {
+        e_exp[k].push_back(std::abs(c->u.mean - c->experiment) / c->experiment);
+        if (std::isfinite(c->paper)) e_pap[k].push_back(std::abs(c->u.mean - c->paper) / c->paper);
+      }
+    }
+    t.rows.push_back(std::move(row));
+  }
+  std::vector<std::string> mre{"MRE", ""};
+  for (const auto& k : keys) {
+    auto mean = [](const std::vector<double>& v) {
+      double sum = 0;
+      for (double x : v) sum += x;
+      return v.empty() ? NAN : sum / v.size();
+    };
+    const std::string ref_id =
+        k.rfind("narrow", 0) == 0
+            ? "mre_recomputed_narrow_bo25"
+            : fmt::format("mre_recomputed_gaussian_bo{}", std::stoi(k.substr(k.size() - 2)));
+    mre.push_back(
+        fmt::format("over {} h0; S2's {:.2f} % over 4", e_exp[k].size(), paper.value(ref_id)));
+    mre.push_back(fmt::format("{:.1f} % / {:.1f} %", 100 * mean(e_exp[k]), 100 * mean(e_pap[k])));
+  }
+  t.rows.push_back(std::move(mre));
+  return t;
+}
+
 CaseResult analyse(const AnalysisInput& in) {
   CaseResult r;
   r.title = "conical_ums campaign (S2 Tables 7-8), tier " + in.tier->id;
@@ -291,6 +360,7 @@ CaseResult analyse(const AnalysisInput& in) {
   std::map<std::string, std::vector<double>> col_err_exp, col_err_paper;
   std::map<std::string, std::string> col_label;
   std::vector<std::string> col_order;
+  std::map<std::pair<std::string, int>, TableCell> cells;  // (column key, h0 [mm])
   for (const auto& cr : conds) {
     if (cr.c.variant()) continue;  // grid- and sector-study variants: below
     const Condition& c = cr.c;
@@ -351,6 +421,7 @@ CaseResult analyse(const AnalysisInput& in) {
                                       u.mean / cr.semi_analytic_ums, "1",
                                       "CFD-DEM u_ms / the semi-analytic fixed bed's"));
     const std::string key = column_key(c);
+    cells[{key, c.height_mm}] = TableCell{u, exp, pap};
     if (!col_label.count(key)) col_order.push_back(key);
     col_label[key] = column_label(c);
     col_err_exp[key].push_back(std::abs(e_exp));
@@ -387,6 +458,53 @@ CaseResult analyse(const AnalysisInput& in) {
           "max_error_vs_experiment_" + key,
           *std::max_element(col_err_exp[key].begin(), col_err_exp[key].end()), 0.05, "1",
           col_label[key] + ": the goal, u_ms within 5 % of the experiment at all four h0"));
+  }
+
+  // Calibration and prediction kept apart (issue item 6): c is fitted on the Gaussian
+  // Bo_g = 25, h0 = 1.2 cm condition; every other cell is a prediction.
+  if (!conds.empty()) {
+    const auto& run0 = in.case_runs.at(conds.front().c.id).front();
+    const io::Case k = io::load_case_file(in.run_dirs.at(run0).parent_path() / (run0 + ".toml"));
+    r.metrics.push_back(results::info(
+        "calibration_drag_scale_multiplier", k.gas.drag_scale_multiplier, "1",
+        "FITTED: the campaign's one calibrated parameter, c of c xi(Bo_g) (bed.toml), on the "
+        "Gaussian Bo_g = 25, h0 = 1.2 cm bed only"));
+  }
+  for (const auto& key : col_order) {
+    std::vector<double> pred;
+    for (int h : kHeightsMm) {
+      if (key == "gauss_bo25" && h == 12) continue;  // the calibration point
+      const auto it = cells.find({key, h});
+      if (it != cells.end() && std::isfinite(it->second.u.mean))
+        pred.push_back(std::abs(it->second.u.mean - it->second.experiment) / it->second.experiment);
+    }
+    if (key != "gauss_bo25" || pred.empty()) continue;
+    double sum = 0;
+    for (double x : pred) sum += x;
+    r.metrics.push_back(results::info(
+        "mre_predictions_vs_experiment_" + key, sum / pred.size(), "1",
+        fmt::format("{}: MRE over the {} h0 other than the calibration point (predictions)",
+                    col_label[key], pred.size())));
+  }
+  {
+    std::vector<std::string> gauss, t8;
+    for (const auto& key : col_order) {
+      if (key.rfind("gauss", 0) == 0) gauss.push_back(key);
+      if (key == "gauss_bo25" || key == "narrow_bo25") t8.push_back(key);
+    }
+    const std::string note =
+        "Each cell: this campaign's u_ms on the defluidization branch (seed mean ± sd where "
+        "there are several seeds), S2's CFD-DEM in brackets, then the relative errors vs the "
+        "experiment and vs S2. The Gaussian Bo_g = 25, h0 = 1.2 cm cell is the calibration "
+        "point (the drag multiplier is fitted there); every other cell is a prediction.";
+    if (!gauss.empty())
+      r.tables.push_back(tables_7_8("table7", "S2 Table 7 as simulated: Gaussian-type PSD", gauss,
+                                    col_label, cells, paper, note));
+    if (t8.size() == 2)
+      r.tables.push_back(tables_7_8("table8",
+                                    "S2 Table 8 as simulated: Gaussian-type vs narrow-cut PSD, "
+                                    "Bo_g = 25",
+                                    t8, col_label, cells, paper, note));
   }
 
   // Trends (vv-plan table), on the seed means, with their resolution.
