@@ -30,6 +30,7 @@
 #include "validation/campaign.hpp"
 #include "validation/reference_values.hpp"
 #include "validation/statement_metrics.hpp"
+#include "validation/vv20.hpp"
 
 namespace fbvv::validation {
 namespace {
@@ -361,6 +362,24 @@ CaseResult analyse(const AnalysisInput& in) {
   std::map<std::string, std::string> col_label;
   std::vector<std::string> col_order;
   std::map<std::pair<std::string, int>, TableCell> cells;  // (column key, h0 [mm])
+  // ASME V&V 20 per condition: u_num from the grid tier's GCI of u_ms (tier parameter
+  // u_num_rel, relative), u_input the standard error of the seed mean, u_D not stated by S2.
+  const auto unum_it = in.tier->params.find("u_num_rel");
+  const double u_num_rel = unum_it == in.tier->params.end() ? NAN : unum_it->second;
+  results::Table vv{"vv20",
+                    "Validation uncertainty of u_ms (ASME V&V 20): E = S - D against u_val",
+                    {"condition", "S [m/s]", "D [m/s]", "E [m/s]", "u_num [m/s]", "u_input [m/s]",
+                     "u_D [m/s]", "u_val [m/s]", "|E| <= u_val"},
+                    {},
+                    std::isfinite(u_num_rel)
+                        ? fmt::format("u_num = {:.1f} % of S: the grid tier's GCI_fine of u_ms on "
+                                      "the campaign's grid (campaign.toml, params.u_num_rel); "
+                                      "u_input = seed sd / sqrt(seeds); u_D: S2 states no "
+                                      "uncertainty of its experiment, only that it grows with h0.",
+                                      100 * u_num_rel)
+                        : std::string("u_num not estimated in this tier (no params.u_num_rel); "
+                                      "u_input = seed sd / sqrt(seeds); u_D: S2 states no "
+                                      "uncertainty of its experiment.")};
   for (const auto& cr : conds) {
     if (cr.c.variant()) continue;  // grid- and sector-study variants: below
     const Condition& c = cr.c;
@@ -378,6 +397,25 @@ CaseResult analyse(const AnalysisInput& in) {
                     seeds_text(u.n, u.sd), u.missing, pap)));
     r.metrics.push_back(results::info("u_ms_error_vs_experiment_" + tag, e_exp, "1",
                                       "(u_ms - experiment) / experiment"));
+    {
+      const Vv20 v = vv20(u.mean, exp, u_num_rel * u.mean, u.se(), NAN);
+      auto shown = [](double x) {
+        return std::isfinite(x) ? fmt::format("{:.3f}", x) : std::string("not estimated");
+      };
+      r.metrics.push_back(results::info("vv20_comparison_error_" + tag, v.comparison_error, "m/s",
+                                        "ASME V&V 20: E = S - D, u_ms against the experiment"));
+      r.metrics.push_back(results::info(
+          "vv20_u_val_" + tag, v.u_val, "m/s",
+          fmt::format("ASME V&V 20: u_val of {} contributions (u_num {}, u_input {}, u_D not "
+                      "stated)",
+                      v.contributions, shown(v.u_num), shown(v.u_input))));
+      r.metrics.push_back(results::info("vv20_within_u_val_" + tag, v.within() ? 1 : 0, "1",
+                                        "1: |E| <= u_val, the model error is not resolved"));
+      vv.rows.push_back({tag, fmt::format("{:.3f}", u.mean), fmt::format("{:.2f}", exp),
+                         fmt::format("{:+.3f}", v.comparison_error), shown(v.u_num),
+                         shown(v.u_input), "not stated", shown(v.u_val),
+                         std::isfinite(v.u_val) ? (v.within() ? "yes" : "no") : "—"});
+    }
     r.metrics.push_back(results::info("u_ms_error_vs_paper_" + tag, e_pap, "1",
                                       "(u_ms - paper's CFD-DEM) / paper's CFD-DEM"));
     if (u.n > 1)
@@ -506,6 +544,8 @@ CaseResult analyse(const AnalysisInput& in) {
                                     "Bo_g = 25",
                                     t8, col_label, cells, paper, note));
   }
+
+  if (!vv.rows.empty()) r.tables.push_back(std::move(vv));
 
   // Trends (vv-plan table), on the seed means, with their resolution.
   auto find = [&](const std::string& psd, int bond, int h) -> const ConditionResult* {
