@@ -22,6 +22,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# `mpirun fbvv validate` shares a tier's runs among the ranks (app/mpi_run_queue.hpp);
+# only the fbvv executable links MPI, and it starts MPI only under an MPI launcher.
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt and friends need not set errno (nothing reads it): the root becomes one instruction
@@ -113,7 +116,7 @@ target_include_directories(fbvv_validation PUBLIC ${CMAKE_SOURCE_DIR})
 file(GLOB FBVV_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(fbvv ${FBVV_APP_SOURCES})
 add_dependencies(fbvv fbvv_build_info)
-target_link_libraries(fbvv PRIVATE fbvv_verification fbvv_validation fbvv_sim fbvv_bench fbvv_report CLI11::CLI11 fmt::fmt)
+target_link_libraries(fbvv PRIVATE fbvv_verification fbvv_validation fbvv_sim fbvv_bench fbvv_report CLI11::CLI11 fmt::fmt MPI::MPI_CXX)
 target_compile_definitions(fbvv PRIVATE FBVV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 enable_testing()

@@ -1,6 +1,8 @@
 // `fbvv validate CAMPAIGN --tier T`: runs a validation campaign (validation/<name>/,
 // docs/validation.md), skipping cases whose results are complete for the same case
-// text and build, and writes the campaign metrics against the paper.
+// text and build, and writes the campaign metrics against the paper. Under mpirun the
+// ranks share the tier's runs (app/mpi_run_queue.hpp); --write-slurm writes the tier as
+// a Slurm job array instead of running it (validation/slurm_scripts.hpp).
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -8,9 +10,11 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/mpi_run_queue.hpp"
 #include "common/error.hpp"
 #include "results/results.hpp"
 #include "validation/campaign.hpp"
+#include "validation/slurm_scripts.hpp"
 
 namespace fbvv::app {
 namespace {
@@ -24,8 +28,34 @@ struct ValidateOptions {
   bool rerun = false;
   bool list = false;
   bool any_build = false;
+  bool no_analysis = false;
+  std::string write_slurm;
+  int slurm_cpus = 1;
   std::vector<std::string> cases;
 };
+
+int write_slurm(const ValidateOptions& o, const validation::CampaignDefinition& d) {
+  namespace fs = std::filesystem;
+  const auto& tier = d.tier(o.tier);
+  validation::SlurmOptions so;
+  so.fbvv_exe = fs::read_symlink("/proc/self/exe");
+  so.campaigns = fs::absolute(o.campaigns_dir).lexically_normal();
+  so.output = fs::absolute(o.output).lexically_normal();
+  so.dir = fs::absolute(o.write_slurm).lexically_normal();
+  so.only_cases = o.cases;
+  so.rerun = o.rerun;
+  so.any_build = o.any_build;
+  so.quiet = o.quiet;
+  so.cpus_per_task = o.slurm_cpus;
+  const auto scripts = validation::slurm_scripts(d, tier, so);
+  validation::write_slurm_scripts(scripts, so.dir);
+  const auto runs = validation::slurm_array_runs(d, tier, o.cases);
+  fmt::print(
+      "{} tier {}: {} array task(s), one per run; wrote {}/array.sbatch, analysis.sbatch and "
+      "submit.sh (submit with: sh {}/submit.sh)\n",
+      d.name, tier.id, runs.size(), so.dir.string(), so.dir.string());
+  return exit_ok;
+}
 
 int run_validate(const ValidateOptions& o) {
   namespace fs = std::filesystem;
@@ -44,22 +74,34 @@ int run_validate(const ValidateOptions& o) {
     throw InputError(fmt::format("validate: no campaign '{}' ({} has no campaign.toml; see --list)",
                                  o.campaign, folder.string()));
   const auto d = validation::load_campaign(folder);
+  if (!o.write_slurm.empty()) return write_slurm(o, d);
   validation::CampaignRunOptions ro;
   ro.output = fs::path(o.output) / d.name;
   ro.progress = !o.quiet;
   ro.rerun = o.rerun;
   ro.only_cases = o.cases;
   ro.any_build = o.any_build;
+  ro.analyse = !o.no_analysis;
+  // Under mpirun (and only then) MPI starts here; it ends when `queue` goes.
+  const auto queue = make_mpi_run_queue_if_launched();
+  ro.queue = queue.get();
+  const std::string prefix = queue ? queue->log_prefix() : std::string();
   const auto outcome = validation::run_campaign(d, o.tier, ro);
   for (const auto& [id, secs] : outcome.case_wall_times)
-    fmt::print("   case {} ran in {:.1f} s\n", id, secs);
+    fmt::print("{}   case {} ran in {:.1f} s\n", prefix, id, secs);
+  if (outcome.analysis_left) {
+    fmt::print("{}{} tier {}: {} case(s) run, {} skipped as complete; {}\n", prefix, d.name, o.tier,
+               outcome.cases_run, outcome.cases_skipped,
+               o.no_analysis ? "no analysis (--no-analysis)" : "rank 0 runs the analysis");
+    return exit_ok;
+  }
   if (!outcome.analysed()) {
     std::string pending;
     for (const auto& id : outcome.pending) pending += (pending.empty() ? "" : ", ") + id;
     fmt::print(
-        "{} tier {}: {} case(s) run, {} skipped as complete; not analysed: case(s) {} not yet "
+        "{}{} tier {}: {} case(s) run, {} skipped as complete; not analysed: case(s) {} not yet "
         "complete (run them, e.g. `--case ID` in another process, then this again)\n",
-        d.name, o.tier, outcome.cases_run, outcome.cases_skipped, pending);
+        prefix, d.name, o.tier, outcome.cases_run, outcome.cases_skipped, pending);
     return exit_ok;
   }
   const auto& r = outcome.result;
@@ -67,8 +109,8 @@ int run_validate(const ValidateOptions& o) {
   int failed = 0;
   for (const auto& m : r.metrics) failed += m.verdict() == results::Verdict::fail;
   fmt::print(
-      "{} tier {}: {} case(s) run, {} skipped as complete; {} check(s) failed; results in {}\n",
-      d.name, o.tier, outcome.cases_run, outcome.cases_skipped, failed,
+      "{}{} tier {}: {} case(s) run, {} skipped as complete; {} check(s) failed; results in {}\n",
+      prefix, d.name, o.tier, outcome.cases_run, outcome.cases_skipped, failed,
       (ro.output / o.tier).string());
   return failed ? exit_failed : exit_ok;
 }
@@ -81,7 +123,11 @@ CommandBody register_validate(CLI::App& app) {
       "validate",
       "Run a validation campaign tier (its cases, then its metrics against the paper). Cases "
       "already complete for the same case text and build are skipped, so an interrupted "
-      "campaign resumes. Exit 1 if a check against the paper fails.");
+      "campaign resumes. Exit 1 if a check against the paper fails. Under `mpirun -np N` "
+      "the ranks share the tier's runs, one run per rank at a time, and rank 0 runs the "
+      "analysis once all are complete (as root or with more ranks than cores: mpirun "
+      "--allow-run-as-root --oversubscribe); --write-slurm writes the tier as a Slurm job "
+      "array instead (docs/validation.md \"Across cores and machines\").");
   sub->add_option("campaign", opts->campaign, "campaign name (e.g. kuwagi2000)");
   sub->add_option("--tier", opts->tier,
                   "the tier: smoke, standard, full, or a campaign's own (--list shows each "
@@ -102,6 +148,17 @@ CommandBody register_validate(CLI::App& app) {
   sub->add_flag("--any-build", opts->any_build,
                 "count a case as complete whatever build made it (same case text): "
                 "re-analyse existing runs with new analysis code");
+  sub->add_flag("--no-analysis", opts->no_analysis,
+                "run the selected cases only, never the analysis (a later `fbvv validate` "
+                "of the tier runs it; the Slurm array tasks use this)");
+  sub->add_option("--write-slurm", opts->write_slurm,
+                  "write DIR/array.sbatch (the tier's runs as a Slurm job array, one task per "
+                  "run, honouring --case), DIR/analysis.sbatch (the analysis, run after every "
+                  "task succeeded) and DIR/submit.sh (submits both), and run nothing; DIR must "
+                  "be new, empty or written by a previous --write-slurm");
+  sub->add_option("--slurm-cpus", opts->slurm_cpus,
+                  "with --write-slurm: cores (OpenMP threads) per array task")
+      ->capture_default_str();
   return [opts] { return run_validate(*opts); };
 }
 

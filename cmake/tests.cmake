@@ -76,3 +76,19 @@ foreach(file IN LISTS FBVV_CAMPAIGN_FILES)
   set_tests_properties(validation.${name}.smoke PROPERTIES LABELS validation TIMEOUT ${FBVV_CASE_TIMEOUT}
                                                             ${FBVV_TEST_ENVIRONMENT})
 endforeach()
+
+# The MPI work queue (docs/validation.md "Across cores and machines"): the cheapest
+# campaign tier (conical_ums smoke: two runs of about half a minute each) serially and
+# under `mpirun -np 2`, metrics compared (tests/validation/mpi_queue_check.cmake). Open MPI
+# refuses root without --allow-run-as-root, and more ranks than it counts cores without
+# --oversubscribe: both are given, as CI runs as root on a 2-core machine.
+# (The flags travel as one |-separated argument: a ; would split it.)
+set(_mpi_flags ${MPIEXEC_PREFLAGS} --oversubscribe --allow-run-as-root)
+string(REPLACE ";" "|" _mpi_flags "${_mpi_flags}")
+add_test(NAME validation.mpi-queue
+         COMMAND ${CMAKE_COMMAND} -DFBVV=$<TARGET_FILE:fbvv> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -DMPIEXEC_NUMPROC_FLAG=${MPIEXEC_NUMPROC_FLAG} "-DMPIEXEC_FLAGS=${_mpi_flags}"
+                 -DCAMPAIGN=conical_ums -DTIER=smoke -DWORK=${CMAKE_BINARY_DIR}/results/mpi-queue
+                 -P ${CMAKE_SOURCE_DIR}/tests/validation/mpi_queue_check.cmake)
+set_tests_properties(validation.mpi-queue PROPERTIES LABELS validation TIMEOUT ${FBVV_CASE_TIMEOUT}
+                                                      ${FBVV_TEST_ENVIRONMENT})

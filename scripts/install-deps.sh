@@ -8,6 +8,8 @@ packages=(
   libtoml11-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  # `mpirun fbvv validate` (docs/validation.md "Across cores and machines") and its test
+  openmpi-bin libopenmpi-dev
   # the fuzz targets (docs/fuzzing.md): clang 16 (14 cannot compile the C++20 code) and
   # its runtime libraries, which hold libFuzzer and the sanitizers
   clang-16 libclang-rt-16-dev libomp-16-dev

@@ -215,16 +215,10 @@ std::string case_text(const CampaignDefinition& d, const CampaignTier& tier, con
   return out.str();
 }
 
-CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tier_id,
-                             const CampaignRunOptions& options) {
-  const CampaignTier& tier = d.tier(tier_id);
-  const auto& registry = analyses();
-  const auto analysis = registry.find(d.name);
-  if (analysis == registry.end())
-    throw InputError(fmt::format("campaign {}: no analysis is registered under this name", d.name));
-  const fs::path root = options.output / tier.id;
+void check_case_selection(const CampaignDefinition& d, const CampaignTier& tier,
+                          const std::vector<std::string>& only_cases) {
   const std::vector<CampaignRun> runs = d.runs(tier);
-  for (const auto& id : options.only_cases) {
+  for (const auto& id : only_cases) {
     bool known = false;
     for (const auto& r : runs) known = known || r.c->id == id || r.id == id;
     if (!known) {
@@ -238,12 +232,26 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
                                    d.name, id, tier.id, allowed));
     }
   }
-  const auto selected = [&](const CampaignRun& r) {
-    return options.only_cases.empty() ||
-           std::find_if(options.only_cases.begin(), options.only_cases.end(),
-                        [&](const std::string& id) { return id == r.id || id == r.c->id; }) !=
-               options.only_cases.end();
-  };
+}
+
+bool is_selected(const CampaignRun& run, const std::vector<std::string>& only_cases) {
+  return only_cases.empty() ||
+         std::find_if(only_cases.begin(), only_cases.end(), [&](const std::string& id) {
+           return id == run.id || id == run.c->id;
+         }) != only_cases.end();
+}
+
+CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tier_id,
+                             const CampaignRunOptions& options) {
+  const CampaignTier& tier = d.tier(tier_id);
+  const auto& registry = analyses();
+  const auto analysis = registry.find(d.name);
+  if (analysis == registry.end())
+    throw InputError(fmt::format("campaign {}: no analysis is registered under this name", d.name));
+  const fs::path root = options.output / tier.id;
+  const std::vector<CampaignRun> runs = d.runs(tier);
+  check_case_selection(d, tier, options.only_cases);
+  const auto selected = [&](const CampaignRun& r) { return is_selected(r, options.only_cases); };
   // Only now, with the arguments checked, is anything created.
   std::error_code ec;
   fs::create_directories(root, ec);
@@ -275,19 +283,28 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
   AnalysisInput input;
   input.campaign = &d;
   input.tier = &tier;
-  for (std::size_t k = 0; k < plan.size(); ++k) {
+  // The selected runs, in campaign order: the queue hands out indexes into this list,
+  // the same on every process (it depends on the arguments only, not on the folders).
+  std::vector<std::size_t> chosen;
+  for (std::size_t k = 0; k < plan.size(); ++k)
+    if (selected(*plan[k].run)) chosen.push_back(k);
+  SerialRunQueue serial;
+  RunQueue& queue = options.queue != nullptr ? *options.queue : serial;
+  const std::string prefix = queue.log_prefix();
+  // Whether a run is complete is judged when it is taken: each run is taken once.
+  while (const auto i = queue.next(chosen.size())) {
+    const std::size_t k = chosen.at(*i);
     Planned& p = plan[k];
-    if (!selected(*p.run)) continue;  // judged after the selected cases ran
     const bool done = complete(p.dir, p.sha, options.any_build);
     if (!options.rerun && done) {
       ++outcome.cases_skipped;
       if (options.progress)
-        fmt::print(stderr, "{} {} [{}/{}] {}: complete, skipped\n", d.name, tier.id, k + 1,
-                   plan.size(), p.run->id);
+        fmt::print(stderr, "{}{} {} [{}/{}] {}: complete, skipped\n", prefix, d.name, tier.id,
+                   k + 1, plan.size(), p.run->id);
     } else {
       if (options.progress)
-        fmt::print(stderr, "{} {} [{}/{}] {}: {}\n", d.name, tier.id, k + 1, plan.size(), p.run->id,
-                   p.run->c->title);
+        fmt::print(stderr, "{}{} {} [{}/{}] {}: {}\n", prefix, d.name, tier.id, k + 1, plan.size(),
+                   p.run->id, p.run->c->title);
       sim::RunOptions ro;
       ro.progress = options.progress;
       ro.suite = suite;
@@ -296,6 +313,11 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
       outcome.case_wall_times.emplace_back(p.run->id, r.wall_time_s);
       ++outcome.cases_run;
     }
+  }
+  // Under MPI, rank 0 alone goes on, once every rank has finished its runs.
+  if (!queue.wait_for_all() || !options.analyse) {
+    outcome.analysis_left = true;
+    return outcome;
   }
   // Which cases are complete is decided now, after this process's cases ran, and under
   // the tier's lock: of processes sharing the tier, the last to finish sees every case

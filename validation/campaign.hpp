@@ -17,6 +17,7 @@
 
 #include "results/results.hpp"
 #include "solver/io/toml_reader.hpp"
+#include "validation/run_queue.hpp"
 
 namespace fbvv::validation {
 
@@ -53,6 +54,14 @@ struct CampaignDefinition {
   /// The runs of a tier: its cases (in campaign order) times its seeds.
   std::vector<CampaignRun> runs(const CampaignTier& tier) const;
 };
+
+/// InputError naming the allowed ids unless every id of `only_cases` is a case or a run
+/// of the tier (`--case`).
+void check_case_selection(const CampaignDefinition& d, const CampaignTier& tier,
+                          const std::vector<std::string>& only_cases);
+
+/// True if `run` is selected by `only_cases` (a case id or its run id; empty: every run).
+bool is_selected(const CampaignRun& run, const std::vector<std::string>& only_cases);
 
 /// Reads <folder>/campaign.toml (InputError naming the key and line).
 CampaignDefinition load_campaign(const std::filesystem::path& folder);
@@ -91,6 +100,12 @@ struct CampaignRunOptions {
   /// Reuse a complete result of the same case text whatever build made it (its
   /// provenance still names that build); default: results of other builds run again.
   bool any_build = false;
+  /// Run the selected runs only, never the analysis (`--no-analysis`: the Slurm array
+  /// tasks, whose analysis is a job of its own).
+  bool analyse = true;
+  /// Shares the selected runs with other processes (the MPI ranks of `mpirun fbvv
+  /// validate`); null: this process runs every selected run, in order.
+  RunQueue* queue = nullptr;
 };
 
 struct CampaignOutcome {
@@ -98,11 +113,15 @@ struct CampaignOutcome {
   int cases_run = 0, cases_skipped = 0;
   std::vector<std::pair<std::string, double>> case_wall_times;  ///< of the cases run now
   std::vector<std::string> pending;  ///< cases neither complete nor run now: no analysis
-  bool analysed() const { return pending.empty(); }
+  /// The analysis was not this process's to decide: another rank's, or --no-analysis.
+  bool analysis_left = false;
+  bool analysed() const { return !analysis_left && pending.empty(); }
 };
 
 /// Runs the tier's (selected) cases that are not complete, then, if every case is
-/// complete, the analysis (else `pending` names the missing cases).
+/// complete, the analysis (else `pending` names the missing cases). With a queue, the
+/// selected runs are taken from it one at a time, and only the process its
+/// wait_for_all() names decides on the analysis, after every process has finished.
 CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tier,
                              const CampaignRunOptions& options);
 
