@@ -155,7 +155,8 @@ CommandBody register_validate(CLI::App& app) {
                   "write DIR/array.sbatch (the tier's runs as a Slurm job array, one task per "
                   "run, honouring --case), DIR/analysis.sbatch (the analysis, run after every "
                   "task succeeded) and DIR/submit.sh (submits both), and run nothing; DIR must "
-                  "be new, empty or written by a previous --write-slurm");
+                  "be new, empty or written by a previous --write-slurm")
+      ->type_name("DIR");
   sub->add_option("--slurm-cpus", opts->slurm_cpus,
                   "with --write-slurm: cores (OpenMP threads) per array task")
       ->capture_default_str();
