@@ -5,6 +5,7 @@
 // wait_if_interrupted), removes the staging folders under the lock that also orders
 // renames out of them, and re-raises.
 #include "app/interrupt_cleanup.hpp"
+#include "app/rank_stderr.hpp"
 
 #include <fcntl.h>
 #include <fmt/core.h>
@@ -67,6 +68,7 @@ void clean_up_on_signal() {
     msg += fmt::format("fbvv: could not remove the staging folder {}{}\n", left,
                        writer_stopped ? "" : " (the run did not stop in time)");
   [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, msg.data(), msg.size());
+  stop_rank_prefixed_stderr();  // under mpirun: forwards this line before the end
   ::signal(sig, SIG_DFL);
   ::raise(sig);  // ends the process by the signal, as the caller expects
   ::_exit(128 + sig);

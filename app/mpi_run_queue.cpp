@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "app/rank_stderr.hpp"
 #include "common/error.hpp"
 
 namespace fbvv::app {
@@ -51,6 +52,7 @@ class MpiRunQueue final : public validation::RunQueue {
                  "rank 0's dispatcher thread needs\n");
       MPI_Abort(MPI_COMM_WORLD, 2);
     }
+    if (size_ > 1) stderr_ = std::make_unique<RankPrefixedStderr>(log_prefix());
     if (rank_ == 0) {
       dispatcher_ = std::make_unique<validation::RunDispatcher>(size_);
       if (size_ > 1) helper_ = std::thread([this] { serve(); });
@@ -156,6 +158,8 @@ class MpiRunQueue final : public validation::RunQueue {
   std::mutex mutex_;       ///< guards dispatcher_ (rank 0: main and helper thread)
   std::unique_ptr<validation::RunDispatcher> dispatcher_;
   std::thread helper_;
+  /// Every stderr line of this rank prefixed (N > 1); ends after MPI_Finalize.
+  std::unique_ptr<RankPrefixedStderr> stderr_;
 };
 
 }  // namespace

@@ -12,7 +12,8 @@
 // target RMA advances only when the target enters MPI, and rank 0 is inside a case for
 // minutes at a time. Every wait (a rank for its answer, rank 0's helper for requests,
 // the ranks for rank 0's end) is an MPI_Test/MPI_Iprobe poll with a sleep between
-// tries, since Open MPI's blocking calls spin a core at 100 %.
+// tries, since Open MPI's blocking calls spin a core at 100 %. With N > 1 every line a
+// rank writes to stderr carries "[rank r/N] " (app/rank_stderr.hpp).
 #pragma once
 #include <memory>
 

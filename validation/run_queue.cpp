@@ -23,8 +23,8 @@ std::optional<std::size_t> RunDispatcher::next(int rank, std::size_t count) {
     throw InputError(fmt::format("run dispatcher: rank {} of {}", rank, finished_.size()));
   if (count_ && *count_ != count && error_.empty())
     error_ = fmt::format(
-        "rank {} sees {} runs in the tier, an earlier rank {}: every rank must be given the "
-        "same campaign, tier and --case arguments",
+        "rank {} sees {} runs in the tier where an earlier rank saw {}: every rank must be "
+        "given the same campaign, tier and --case arguments",
         rank, count, *count_);
   if (!error_.empty()) stopped_ = true;
   count_ = count;

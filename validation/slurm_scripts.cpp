@@ -31,12 +31,15 @@ std::string validate_command(const CampaignDefinition& d, const CampaignTier& ti
   return cmd;
 }
 
-std::string header(const CampaignDefinition& d, const CampaignTier& tier, const std::string& what) {
+std::string header(const CampaignDefinition& d, const CampaignTier& tier, const std::string& what,
+                   bool sbatch) {
   return fmt::format(
       "{}: {}\n# campaign {}, tier {} ({}).\n# Submit both jobs with submit.sh beside this file "
-      "(docs/validation.md \"Across cores and\n# machines\"). Add your cluster's own #SBATCH "
-      "lines (--partition, --account, --time) below.\n",
-      slurm_marker, what, d.name, tier.id, (d.folder / "campaign.toml").string());
+      "(docs/validation.md \"Across cores and\n# machines\").{}\n",
+      slurm_marker, what, d.name, tier.id, (d.folder / "campaign.toml").string(),
+      sbatch ? " Add your cluster's own #SBATCH lines (--partition, --account, --time)\n# "
+               "below, before the first command."
+             : "");
 }
 
 /// True if `file` is a regular file whose first lines carry the marker.
@@ -88,7 +91,8 @@ std::map<std::string, std::string> slurm_scripts(const CampaignDefinition& d,
         << header(d, tier,
                   fmt::format("the {} run(s) of the tier as a job array, one run per task "
                               "(task k runs runs[k]).",
-                              runs.size()))
+                              runs.size()),
+                  true)
         << "#SBATCH --job-name=" << job << "\n"
         << "#SBATCH --array=0-" << runs.size() - 1 << "\n"
         << "#SBATCH --ntasks=1\n"
@@ -109,7 +113,8 @@ std::map<std::string, std::string> slurm_scripts(const CampaignDefinition& d,
   analysis << "#!/bin/bash\n"
            << header(d, tier,
                      "the analysis, after every array task succeeded "
-                     "(--dependency=afterok); runs a run still incomplete first.")
+                     "(--dependency=afterok); runs a run still incomplete first.",
+                     true)
            << "#SBATCH --job-name=" << job << "-analysis\n"
            << "#SBATCH --ntasks=1\n"
            << "#SBATCH --cpus-per-task=" << o.cpus_per_task << "\n"
@@ -121,7 +126,7 @@ std::map<std::string, std::string> slurm_scripts(const CampaignDefinition& d,
 
   std::ostringstream submit;
   submit << "#!/bin/sh\n"
-         << header(d, tier, "submits array.sbatch, then analysis.sbatch to run after it.")
+         << header(d, tier, "submits array.sbatch, then analysis.sbatch to run after it.", false)
          << "set -eu\n"
          << "here=$(CDPATH= cd -- \"$(dirname -- \"$0\")\" && pwd)\n"
          << "array=$(sbatch --parsable \"$here/array.sbatch\")\n"

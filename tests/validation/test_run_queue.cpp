@@ -67,7 +67,9 @@ TEST(RunDispatcher, RanksThatDisagreeOnTheTierGetNothingMore) {
   RunDispatcher d(2);
   EXPECT_EQ(d.next(0, 3), std::optional<std::size_t>(0));
   EXPECT_EQ(d.next(1, 2), std::nullopt);  // other arguments: another number of runs
-  EXPECT_NE(d.error().find("same campaign, tier and --case"), std::string::npos) << d.error();
+  EXPECT_NE(d.error().find("rank 1 sees 2 runs in the tier where an earlier rank saw 3"),
+            std::string::npos)
+      << d.error();
   EXPECT_EQ(d.next(0, 3), std::nullopt);
   EXPECT_TRUE(d.all_finished());
 }
