@@ -5,7 +5,7 @@
 # prints as the same text), except the throughput metrics (*_per_second), which measure
 # the machine, not the physics; wall times are not metrics. Also checked: the serial run
 # never starts MPI (it runs with an Open MPI setting under which MPI_Init aborts), rank 1
-# ran a run of its own, and both exit alike.
+# ran a run of its own, each rank's progress lines carry its rank, and both exit alike.
 #
 # Variables: FBVV (the executable), MPIEXEC, MPIEXEC_NUMPROC_FLAG, MPIEXEC_FLAGS (the
 # launcher's flags, separated by |), CAMPAIGN, TIER, WORK (a scratch folder, emptied first).
@@ -43,6 +43,12 @@ endif()
 if(NOT mpi_out MATCHES "\\[rank 1/2\\]    case [^\n]+ ran in")
   message(FATAL_ERROR "rank 1 ran no run of its own:\n${mpi_out}\n${mpi_err}")
 endif()
+# Each rank's stderr, its runs' progress lines too, carries its rank (app/rank_stderr.hpp).
+foreach(r 0 1)
+  if(NOT mpi_err MATCHES "\\[rank ${r}/2\\] fbvv run ${CAMPAIGN}-${TIER}-[^\n]+100.0 %")
+    message(FATAL_ERROR "no progress line of rank ${r} with its prefix:\n${mpi_err}")
+  endif()
+endforeach()
 if(NOT mpi_out MATCHES "\\[rank 0/2\\] ${CAMPAIGN} tier ${TIER}: [^\n]+ check\\(s\\) failed")
   message(FATAL_ERROR "rank 0 did not analyse:\n${mpi_out}\n${mpi_err}")
 endif()
