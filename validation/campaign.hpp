@@ -5,7 +5,8 @@
 // campaign runs every case of a tier through run_case (skipping cases whose results
 // are complete for the same case text, so an interrupted campaign resumes), then the
 // campaign's analysis, registered in C++ with FBVV_VALIDATION_CAMPAIGN, turns the runs
-// into metrics against the paper with verdicts.
+// into metrics against the paper with verdicts. Several processes (the ranks of `mpirun
+// fbvv validate`) can share a tier's runs through a RunQueue (run_queue.hpp).
 #pragma once
 #include <cstdint>
 #include <filesystem>
