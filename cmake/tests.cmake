@@ -81,9 +81,10 @@ endforeach()
 # campaign tier (conical_ums smoke: two runs of about half a minute each) serially and
 # under `mpirun -np 2`, metrics compared (tests/validation/mpi_queue_check.cmake). Open MPI
 # refuses root without --allow-run-as-root, and more ranks than it counts cores without
-# --oversubscribe: both are given, as CI runs as root on a 2-core machine.
+# --oversubscribe: both are given, as CI runs as root on a 2-core machine; --bind-to none
+# lets the kernel move a rank to the freer core of a shared machine.
 # (The flags travel as one |-separated argument: a ; would split it.)
-set(_mpi_flags ${MPIEXEC_PREFLAGS} --oversubscribe --allow-run-as-root)
+set(_mpi_flags ${MPIEXEC_PREFLAGS} --oversubscribe --allow-run-as-root --bind-to none)
 string(REPLACE ";" "|" _mpi_flags "${_mpi_flags}")
 add_test(NAME validation.mpi-queue
          COMMAND ${CMAKE_COMMAND} -DFBVV=$<TARGET_FILE:fbvv> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
