@@ -58,6 +58,10 @@ include(cmake/modules.cmake)
 # codes follow them) and SHA-256.
 fbvv_library(common DIR common DEPS OpenSSL::Crypto)
 
+# Statistics of seed ensembles (mean, interval, trend and two-sample tests), on GSL's
+# distributions: shared by the gate, the report and the campaign analyses.
+fbvv_library(stats DIR stats DEPS fbvv_common GSL::gsl)
+
 # Results schema: read and written by the solver, the report and the gate. It depends
 # on nothing of the solver, so a report or a gate can run on anyone's results.
 fbvv_library(results DIR results DEPS fbvv_common nlohmann_json::nlohmann_json fmt::fmt)
@@ -92,7 +96,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/bench/coupled_kuwagi.cpp
                             PROPERTIES COMPILE_DEFINITIONS FBVV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Report and gate: results files in, figures/pages/verdicts out. No solver link.
-fbvv_library(report   DIR reports         DEPS fbvv_results fbvv_toml_input fmt::fmt toml11::toml11)
+fbvv_library(report   DIR reports         DEPS fbvv_results fbvv_stats fbvv_toml_input fmt::fmt toml11::toml11)
 
 # Verification cases self-register; an OBJECT library keeps every registrar linked.
 file(GLOB_RECURSE FBVV_VERIFICATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/*.cpp)
@@ -107,7 +111,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/verification/cases/dem_benchmark
 # registered with FBVV_VALIDATION_CAMPAIGN; an OBJECT library for the same reason.
 file(GLOB_RECURSE FBVV_VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/validation/*.cpp)
 add_library(fbvv_validation OBJECT ${FBVV_VALIDATION_SOURCES})
-target_link_libraries(fbvv_validation PUBLIC fbvv_sim fbvv_results fbvv_analysis GSL::gsl)
+target_link_libraries(fbvv_validation PUBLIC fbvv_sim fbvv_results fbvv_stats fbvv_analysis GSL::gsl)
 target_include_directories(fbvv_validation PUBLIC ${CMAKE_SOURCE_DIR})
 
 file(GLOB FBVV_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)

@@ -15,7 +15,7 @@ if(FBVV_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   set(FBVV_TEST_MODULES
-      common:common results:results
+      common:common stats:stats results:results
       solver/core:core solver/io:io solver/contact:contact solver/dem:dem solver/laws:laws
       solver/analysis:analysis solver/fluid:fluid solver/coupling:coupling solver/sim:sim
       reports:report app:app hostile:hostile validation:validation bench:bench)
