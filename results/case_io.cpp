@@ -9,6 +9,7 @@
 #include "results/atomic_dir.hpp"
 #include "results/bounded_file_read.hpp"
 #include "results/json_number.hpp"
+#include "results/metric_samples.hpp"
 #include "results/provenance_json.hpp"
 #include "results/results.hpp"
 #include "results/series_csv.hpp"
@@ -55,6 +56,7 @@ Json to_json(const CaseResult& r) {
     jm["comparison"] = to_string(m.comparison);
     jm["verdict"] = to_string(m.verdict());
     jm["description"] = m.description;
+    if (!m.samples.empty()) jm["samples"] = metric_samples_json(m.samples);
     j["metrics"].push_back(std::move(jm));
   }
   j["series"] = Json::array();
@@ -181,7 +183,7 @@ Metric read_metric(const StrictReader& rd, const Json& jm, const std::string& ke
   if (!jm.is_object()) rd.fail(key, "expected an object, got " + StrictReader::kind(jm));
   rd.only_keys(jm, key,
                {"name", "value", "unit", "reference", "tol_abs", "tol_rel", "comparison", "verdict",
-                "description"});
+                "description", "samples"});
   Metric m;
   m.name = rd.string(jm, key, "name");
   m.value = rd.number(jm, key, "value");
@@ -197,6 +199,8 @@ Metric read_metric(const StrictReader& rd, const Json& jm, const std::string& ke
     rd.fail(key + ".comparison", e.what());
   }
   m.description = rd.string(jm, key, "description");
+  if (jm.contains("samples"))
+    m.samples = read_metric_samples(jm.at("samples"), rd.file(), key + ".samples", m.name);
   // The stored verdict must be the one the documented rules give: a file claiming
   // "pass" for a NaN or out-of-tolerance value is rejected, never believed.
   const std::string stored = rd.string(jm, key, "verdict");

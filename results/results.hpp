@@ -31,6 +31,11 @@ struct Metric {
   double tol_rel = 0.0;
   Comparison comparison = Comparison::within;
   std::string description;  ///< one line: what is measured and against what
+  /// A seed ensemble's per-seed values (docs/metrics.md, "Samples"): empty for a
+  /// deterministic metric, else 2..max_metric_samples finite values that `value`
+  /// summarises (their mean, as validation/ensemble_metrics.hpp writes it). The own
+  /// check judges `value`; the gate compares the samples when a rule asks for a test.
+  std::vector<double> samples = {};
 
   /// The verdict from value, reference, tolerances and comparison.
   Verdict verdict() const;

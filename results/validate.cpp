@@ -4,6 +4,7 @@
 #include <set>
 
 #include "common/error.hpp"
+#include "results/metric_samples.hpp"
 
 namespace fbvv::results {
 namespace {
@@ -58,6 +59,7 @@ void validate_case_result(const CaseResult& r, const std::string& where) {
     if (!metric_names.insert(m.name).second)
       violation(where, key + ".name", "duplicate metric name '" + m.name + "'");
     if (has_control_char(m.unit)) violation(where, key + ".unit", "control characters");
+    check_metric_samples(m.samples, where, key + ".samples", m.name);
   }
 
   std::set<std::string> series_names;
