@@ -50,6 +50,18 @@ double tolerance(const Value& table, const std::string& key, const std::string& 
 
 }  // namespace
 
+std::string to_string(EnsembleTest t) {
+  switch (t) {
+    case EnsembleTest::exact:
+      return "exact";
+    case EnsembleTest::equivalence:
+      return "equivalence";
+    case EnsembleTest::difference:
+      return "difference";
+  }
+  return "exact";
+}
+
 double ResolvedTolerance::allowed(double baseline) const {
   return std::max(tol_abs, tol_rel * std::abs(baseline));
 }
@@ -70,6 +82,7 @@ ResolvedTolerance Acceptance::resolve(const std::string& key) const {
     if (rule.tol_rel) r.tol_rel = *rule.tol_rel;
     r.ignore = rule.ignore;
     r.known_disagreement = rule.known_disagreement;
+    r.test = rule.test;
     r.note = rule.note;
     r.source = "rule " + std::to_string(i + 1) + " (" + rule.pattern + ")";
     break;
@@ -96,8 +109,9 @@ Acceptance parse_acceptance(const std::string& text, const std::string& name) {
         const Value& r = rules.as_array()[i];
         const std::string where = "[[rule]] number " + std::to_string(i + 1);
         if (!r.is_table()) fail_at(where + " must be a table", r, "here");
-        only_keys(r, where,
-                  {"pattern", "tol_abs", "tol_rel", "ignore", "known_disagreement", "note"});
+        only_keys(
+            r, where,
+            {"pattern", "tol_abs", "tol_rel", "ignore", "known_disagreement", "note", "test"});
         AcceptanceRule rule;
         if (!r.contains("pattern")) fail_at(where + " needs a key 'pattern'", r, "this rule");
         const Value& p = r.at("pattern");
@@ -127,10 +141,34 @@ Acceptance parse_acceptance(const std::string& text, const std::string& name) {
                 where + ": known_disagreement = true needs a 'note' saying what disagrees and why",
                 r, "this rule");
         }
-        if (!rule.ignore && !rule.known_disagreement && !rule.tol_abs && !rule.tol_rel)
+        if (r.contains("test")) {
+          const Value& t = r.at("test");
+          const std::string allowed = "allowed: \"exact\", \"equivalence\", \"difference\"";
+          if (!t.is_string())
+            fail_at("key 'test' in " + where + " must be a string (" + allowed + ")", t, "here");
+          const std::string& name = t.as_string().str;
+          if (name == "exact")
+            rule.test = EnsembleTest::exact;
+          else if (name == "equivalence")
+            rule.test = EnsembleTest::equivalence;
+          else if (name == "difference")
+            rule.test = EnsembleTest::difference;
+          else
+            fail_at("key 'test' in " + where + ": unknown test '" + name + "' (" + allowed + ")", t,
+                    "here");
+          if (rule.test != EnsembleTest::exact && !rule.tol_abs && !rule.tol_rel)
+            fail_at(where + ": test = \"" + name +
+                        "\" needs tol_abs or tol_rel in the same rule (the equivalence margin)",
+                    r, "this rule");
+          if (rule.test != EnsembleTest::exact && rule.ignore)
+            fail_at(where + ": test = \"" + name + "\" and ignore = true contradict each other", r,
+                    "this rule");
+        }
+        if (!rule.ignore && !rule.known_disagreement && !rule.tol_abs && !rule.tol_rel &&
+            !r.contains("test"))
           fail_at(where +
-                      " sets nothing: give tol_abs, tol_rel, ignore = true or known_disagreement = "
-                      "true",
+                      " sets nothing: give tol_abs, tol_rel, test, ignore = true or "
+                      "known_disagreement = true",
                   r, "this rule");
         a.rules.push_back(std::move(rule));
       }

@@ -1,7 +1,9 @@
 // The acceptance file of the gate (docs/gating.md): default tolerances against the
 // baseline, and rules matched by glob pattern on "<suite>/<case>/<metric>" that set
-// other tolerances or ignore a metric. TOML, read with toml11; unknown keys, wrong
-// types and negative tolerances are errors naming the key.
+// other tolerances or ignore a metric, and may ask for a statistical test of seed
+// ensembles (test = "equivalence" or "difference", docs/gating.md "Ensembles"). TOML,
+// read with toml11; unknown keys, wrong types and negative tolerances are errors naming
+// the key.
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -9,6 +11,16 @@
 #include <vector>
 
 namespace fbvv::report {
+
+/// How a metric that carries samples on both sides is compared with its baseline:
+///  exact:       |candidate - baseline| <= allowed, on the values (the default, and the
+///               only comparison for metrics without samples);
+///  equivalence: TOST within +-allowed (pass when equivalent at alpha = 0.05);
+///  difference:  Welch's t test of no change (fail on any difference shown), passing
+///               only when TOST also shows equivalence within +-allowed.
+enum class EnsembleTest { exact, equivalence, difference };
+
+std::string to_string(EnsembleTest t);
 
 struct AcceptanceRule {
   std::string pattern;  ///< glob: '*' any run of characters ('/' included), '?', [set]
@@ -20,6 +32,9 @@ struct AcceptanceRule {
   /// acknowledged disagreement, `note` says which): the gate reports such a failure as
   /// "known" and still bounds the drift from the baseline. Needs a note.
   bool known_disagreement = false;
+  /// A statistical test of the ensembles (needs tol_abs or tol_rel in the rule: the
+  /// equivalence margin).
+  EnsembleTest test = EnsembleTest::exact;
 };
 
 /// The tolerance that applies to one metric.
@@ -28,6 +43,7 @@ struct ResolvedTolerance {
   double tol_rel = 0.0;
   bool ignore = false;
   bool known_disagreement = false;
+  EnsembleTest test = EnsembleTest::exact;
   std::string source;  ///< "defaults" or "rule N (pattern)"
   std::string note;
   /// max(tol_abs, tol_rel * |baseline|)

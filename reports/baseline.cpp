@@ -7,6 +7,7 @@
 #include "common/error.hpp"
 #include "results/atomic_dir.hpp"
 #include "results/bounded_file_read.hpp"
+#include "results/metric_samples.hpp"
 #include "results/provenance_json.hpp"
 #include "results/strict_json.hpp"
 
@@ -38,7 +39,7 @@ Baseline baseline_from(const std::vector<results::CaseResult>& candidate) {
   b.created_utc = results::utc_now_iso8601();
   for (const auto& r : candidate) {
     b.provenance[r.suite + "/" + r.case_id] = results::provenance_to_json(r.provenance);
-    for (const auto& m : r.metrics) b.metrics[metric_key(r, m)] = {m.value, m.unit};
+    for (const auto& m : r.metrics) b.metrics[metric_key(r, m)] = {m.value, m.unit, m.samples};
   }
   return b;
 }
@@ -53,6 +54,7 @@ std::string baseline_json(const Baseline& b) {
     Json e = Json::object();
     e["value"] = results::encode_number(v.value);
     e["unit"] = v.unit;
+    if (!v.samples.empty()) e["samples"] = results::metric_samples_json(v.samples);
     j["metrics"][key] = std::move(e);
   }
   return j.dump(2) + "\n";
@@ -95,15 +97,19 @@ Baseline read_baseline(const fs::path& file) {
     if (first == std::string::npos || it.key().rfind('/') == first)
       fail(key, "a metric key is \"<suite>/<case>/<metric>\"");
     const Json& e = it.value();
-    if (!e.is_object()) fail(key, "expected an object {value, unit}");
+    if (!e.is_object()) fail(key, "expected an object {value, unit[, samples]}");
     for (auto f = e.begin(); f != e.end(); ++f)
-      if (f.key() != "value" && f.key() != "unit") fail(key + "." + f.key(), "unknown key");
+      if (f.key() != "value" && f.key() != "unit" && f.key() != "samples")
+        fail(key + "." + f.key(), "unknown key");
     if (!e.contains("value")) fail(key + ".value", "missing");
     if (!e.contains("unit")) fail(key + ".unit", "missing");
     const auto value = results::decode_number(e["value"]);
     if (!value) fail(key + ".value", "expected a number or \"nan\", \"inf\", \"-inf\"");
     if (!e["unit"].is_string()) fail(key + ".unit", "expected a string");
-    b.metrics[it.key()] = {*value, e["unit"].get<std::string>()};
+    std::vector<double> samples;
+    if (e.contains("samples"))
+      samples = results::read_metric_samples(e["samples"], name, key + ".samples", it.key());
+    b.metrics[it.key()] = {*value, e["unit"].get<std::string>(), std::move(samples)};
   }
   return b;
 }

@@ -1,6 +1,7 @@
 // The gate's committed baseline (docs/gating.md): JSON
 //   {schema: "fbvv-baseline/1", created_utc, provenance: {"<suite>/<case>": {...}},
-//    metrics: {"<suite>/<case>/<metric>": {value, unit}}}
+//    metrics: {"<suite>/<case>/<metric>": {value, unit[, samples]}}}
+// (samples: the per-seed values of an ensemble metric, results/metric_samples.hpp).
 // Values use the results' number encoding ("nan"/"inf"/"-inf" for non-finite ones).
 #pragma once
 #include <filesystem>
@@ -16,6 +17,7 @@ namespace fbvv::report {
 struct BaselineValue {
   double value = 0.0;
   std::string unit;
+  std::vector<double> samples = {};  ///< per-seed values; empty for a deterministic metric
 };
 
 struct Baseline {

@@ -9,6 +9,7 @@
 
 #include "reports/escape.hpp"
 #include "reports/report_model.hpp"
+#include "stats/ensemble_stats.hpp"
 
 namespace fbvv::report {
 namespace {
@@ -49,6 +50,8 @@ std::string to_string(GateStatus s) {
       return "ignored";
     case GateStatus::known:
       return "known";
+    case GateStatus::inconclusive:
+      return "inconclusive";
   }
   return "FAIL";
 }
@@ -96,6 +99,33 @@ GateResult run_gate(const Baseline& baseline, const std::vector<results::CaseRes
       row.status = GateStatus::fail;
       row.reason = std::move(why);
     };
+    // The ensemble test, when the rule asks for one and a side carries samples (a
+    // metric without samples on either side keeps the exact comparison).
+    const std::vector<double> no_samples;
+    const auto& base_samples = in_base ? b->second.samples : no_samples;
+    const auto& cand_samples = in_cand ? c->second.metric->samples : no_samples;
+    const bool ensemble_test = tol.test != EnsembleTest::exact && in_base && in_cand &&
+                               (!base_samples.empty() || !cand_samples.empty());
+    if (ensemble_test) {
+      const double centre =
+          base_samples.empty() ? b->second.value : stats::summarize(base_samples).mean;
+      const double delta = std::isfinite(centre) ? tol.allowed(centre) : 0.0;
+      row.allowed = delta;
+      if (base_samples.empty() || cand_samples.empty()) {
+        EnsembleJudgement j;
+        j.test = tol.test;
+        j.delta = delta;
+        j.reason = std::string("inconclusive: the ") +
+                   (base_samples.empty() ? "baseline" : "candidate") +
+                   " carries no samples, so the ensembles cannot be compared (" +
+                   (base_samples.empty() ? "record the baseline from a seed ensemble"
+                                         : "run the candidate with seeds") +
+                   ")";
+        row.ensemble = std::move(j);
+      } else {
+        row.ensemble = judge_ensemble(tol.test, base_samples, cand_samples, delta);
+      }
+    }
     const bool fails_check = in_cand && c->second.metric->verdict() == results::Verdict::fail;
     std::string check_failure;
     if (fails_check) {
@@ -106,9 +136,28 @@ GateResult run_gate(const Baseline& baseline, const std::vector<results::CaseRes
                                     results::to_string(m.comparison), show_tolerance(m.allowed()))
                       : "fails its own check (no reference)";
     }
+    auto ensemble_verdict = [&](const std::string& prefix) {
+      row.reason =
+          prefix + row.ensemble->reason + " (" + to_string(tol.test) + ", " + tol.source + ")";
+      row.status = row.ensemble->outcome == EnsembleOutcome::pass   ? GateStatus::pass
+                   : row.ensemble->outcome == EnsembleOutcome::fail ? GateStatus::fail
+                                                                    : GateStatus::inconclusive;
+    };
     if (fails_check && !tol.known_disagreement) {
       // Ignore rules relax the baseline comparison only: a failing check always fails.
       fail(check_failure);
+    } else if (fails_check && row.ensemble) {
+      // A known disagreement judged on its ensembles: the test bounds its drift.
+      const std::string known =
+          "known disagreement (" + tol.source + "): " + tol.note + "; " + check_failure + "; ";
+      if (row.ensemble->outcome == EnsembleOutcome::pass) {
+        row.status = GateStatus::known;
+        row.reason = known + row.ensemble->reason;
+      } else {
+        ensemble_verdict(known + (row.ensemble->outcome == EnsembleOutcome::fail
+                                      ? "but moved: "
+                                      : "drift undecided: "));
+      }
     } else if (fails_check && in_base && std::isfinite(b->second.value) &&
                std::isfinite(*row.candidate) &&
                std::abs(*row.candidate - *row.baseline) > *row.allowed) {
@@ -135,6 +184,8 @@ GateResult run_gate(const Baseline& baseline, const std::vector<results::CaseRes
       fail("baseline value is not finite");
     } else if (b->second.unit != c->second.metric->unit) {
       fail("unit changed: '" + b->second.unit + "' -> '" + c->second.metric->unit + "'");
+    } else if (row.ensemble) {
+      ensemble_verdict("");
     } else if (std::abs(*row.candidate - *row.baseline) > *row.allowed) {
       fail("change exceeds the tolerance (" + tol.source + ")");
     } else {
@@ -144,8 +195,11 @@ GateResult run_gate(const Baseline& baseline, const std::vector<results::CaseRes
   }
   std::stable_sort(g.rows.begin(), g.rows.end(),
                    [](const GateRow& a, const GateRow& b) { return a.key < b.key; });
-  for (const auto& r : g.rows)
+  for (const auto& r : g.rows) {
     if (r.status == GateStatus::fail) ++g.failed;
+    if (r.status == GateStatus::inconclusive) ++g.inconclusive;
+  }
+  g.inconclusive_allowed = options.allow_inconclusive;
   return g;
 }
 
@@ -196,13 +250,24 @@ std::string format_gate_report(const GateResult& g) {
     ignored += r.status == GateStatus::ignored;
     known += r.status == GateStatus::known;
   }
-  out +=
-      fmt::format("\n{} metrics: {} pass, {} failed, {} new, {} ignored, {} known disagreements\n",
-                  n, n - g.failed - added - ignored - known, g.failed, added, ignored, known);
-  if (g.accepted())
+  const std::size_t pass = n - g.failed - g.inconclusive - added - ignored - known;
+  out += fmt::format("\n{} metrics: {} pass, {} failed, {} new, {} ignored, {} known disagreements",
+                     n, pass, g.failed, added, ignored, known);
+  out += g.inconclusive ? fmt::format(", {} inconclusive\n", g.inconclusive) : "\n";
+  const std::string more_seeds = "run more seeds, or accept them with --allow-inconclusive";
+  if (g.accepted() && g.inconclusive)
+    out += fmt::format("ACCEPTED ({} metrics; {} inconclusive, allowed by --allow-inconclusive)\n",
+                       n, g.inconclusive);
+  else if (g.accepted())
     out += fmt::format("ACCEPTED ({} metrics)\n", n);
-  else
+  else if (g.failed && g.inconclusive)
+    out += fmt::format("REJECTED: {} of {} metrics failed, {} inconclusive ({})\n", g.failed, n,
+                       g.inconclusive, more_seeds);
+  else if (g.failed)
     out += fmt::format("REJECTED: {} of {} metrics failed\n", g.failed, n);
+  else
+    out += fmt::format("REJECTED: {} of {} metrics inconclusive ({})\n", g.inconclusive, n,
+                       more_seeds);
   return out;
 }
 
@@ -228,7 +293,8 @@ std::string format_baseline_diff(const Baseline& before, const Baseline& after) 
   std::string out;
   int added = 0, removed = 0, changed = 0, same = 0;
   auto value_text = [](const BaselineValue& v) {
-    return num(v.value) + (v.unit.empty() || v.unit == "1" ? "" : " " + terminal_safe(v.unit));
+    return num(v.value) + (v.unit.empty() || v.unit == "1" ? "" : " " + terminal_safe(v.unit)) +
+           (v.samples.empty() ? "" : fmt::format(" ({} seeds)", v.samples.size()));
   };
   for (const auto& [key, v] : after.metrics) {
     const auto old = before.metrics.find(key);
@@ -239,7 +305,7 @@ std::string format_baseline_diff(const Baseline& before, const Baseline& after) 
     }
     const bool same_value =
         old->second.value == v.value || (std::isnan(old->second.value) && std::isnan(v.value));
-    if (same_value && old->second.unit == v.unit) {
+    if (same_value && old->second.unit == v.unit && old->second.samples == v.samples) {
       ++same;
       continue;
     }
