@@ -23,6 +23,7 @@ struct GateOptions {
   bool update_baseline = false;
   bool force = false;
   bool allow_new = false;
+  bool allow_inconclusive = false;
 };
 
 int update_baseline(const GateOptions& o, const std::vector<results::CaseResult>& candidate,
@@ -64,10 +65,13 @@ CommandBody register_gate(CLI::App& app) {
       "Accept or reject a results folder against a baseline: every metric must pass its "
       "own check, be present, be finite and stay within the acceptance tolerance of its "
       "baseline value; a metric the baseline lacks fails unless --allow-new is given, and a "
-      "baseline without any metric is bad input. --update-baseline records the results as "
-      "the new baseline and prints what changed.\n"
-      "Exit codes: 0 accepted (or baseline written), 1 rejected (or refused to record "
-      "failing results), 2 bad input.");
+      "baseline without any metric is bad input. A metric with per-seed samples whose rule "
+      "sets test = \"equivalence\" or \"difference\" is judged by TOST or Welch's t test at "
+      "alpha = 0.05: pass, FAIL, or inconclusive (run more seeds), which rejects unless "
+      "--allow-inconclusive is given. --update-baseline records the results as the new "
+      "baseline and prints what changed.\n"
+      "Exit codes: 0 accepted (or baseline written), 1 rejected, including by inconclusive "
+      "ensembles (or refused to record failing results), 2 bad input.");
   sub->add_option("--baseline", o->baseline,
                   "baseline file (JSON, fbvv-baseline/1; a regular file with at least one metric)")
       ->required();
@@ -82,6 +86,9 @@ CommandBody register_gate(CLI::App& app) {
   sub->add_flag("--allow-new", o->allow_new,
                 "accept metrics of the candidate that the baseline does not have (listed as "
                 "new); without it they fail");
+  sub->add_flag("--allow-inconclusive", o->allow_inconclusive,
+                "ensemble metrics the seeds cannot decide (inconclusive) do not reject; they "
+                "are still listed. Without it they reject: run more seeds");
   sub->add_flag("--force", o->force,
                 "with --update-baseline: record the candidate even if some metric fails");
   return [o]() {
@@ -89,6 +96,8 @@ CommandBody register_gate(CLI::App& app) {
       throw InputError("--force is only meaningful with --update-baseline");
     if (o->allow_new && o->update_baseline)
       throw InputError("--allow-new is for gating, not with --update-baseline");
+    if (o->allow_inconclusive && o->update_baseline)
+      throw InputError("--allow-inconclusive is for gating, not with --update-baseline");
     const report::Acceptance acceptance =
         o->acceptance.empty() ? report::Acceptance{} : report::read_acceptance(o->acceptance);
     const auto candidate = report::load_candidate(o->results_dir);
@@ -102,7 +111,9 @@ CommandBody register_gate(CLI::App& app) {
                report::terminal_safe(o->results_dir.string()),
                report::terminal_safe(o->baseline.string()),
                report::terminal_safe(baseline.created_utc));
-    const report::GateResult g = report::run_gate(baseline, candidate, acceptance, {o->allow_new});
+    const report::GateResult g =
+        report::run_gate(baseline, candidate, acceptance,
+                         {.allow_new = o->allow_new, .allow_inconclusive = o->allow_inconclusive});
     fmt::print("{}", report::format_gate_report(g));
     return g.accepted() ? exit_ok : exit_failed;
   };
