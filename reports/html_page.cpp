@@ -81,7 +81,7 @@ void summary_tables(const ReportModel& m, std::string& s) {
           "<tr class=\"fail\"><td><a href=\"#{}\">{} / {}</a></td><td><code>{}</code></td>"
           "<td class=\"num\">{}</td><td>{}</td><td class=\"num\">{}</td><td>{} &plusmn;{}"
           "</td></tr>\n",
-          h(c.anchor), h(c.result.suite), h(c.result.case_id), h(mt.name), show_value(mt.value),
+          h(c.anchor), h(c.result.suite), h(c.result.case_id), h(mt.name), show_metric_value(mt),
           h(mt.unit), mt.reference ? show_value(*mt.reference) : "&mdash;",
           results::to_string(mt.comparison), show_tolerance(mt.allowed()));
     }
@@ -105,7 +105,7 @@ void metric_table(const results::CaseResult& r, std::string& s) {
         "<tr class=\"{}\"><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td>"
         "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
         "<td>{}</td><td>{}</td><td>{}</td></tr>\n",
-        results::to_string(v), h(mt.name), show_value(mt.value), h(mt.unit),
+        results::to_string(v), h(mt.name), show_metric_value(mt), h(mt.unit),
         mt.reference ? show_value(*mt.reference) : "&mdash;", show_tolerance(mt.tol_abs),
         show_tolerance(mt.tol_rel), results::to_string(mt.comparison), verdict_badge(v),
         h(mt.description));

@@ -53,8 +53,8 @@ std::string markdown_page(const ReportModel& m) {
     for (const auto& mt : c.result.metrics)
       if (mt.verdict() == results::Verdict::fail)
         failing += fmt::format("| {} / {} | {} | {} | {} | {} | {} ±{} |\n", md(c.result.suite),
-                               md(c.result.case_id), md(mt.name), show_value(mt.value), md(mt.unit),
-                               mt.reference ? show_value(*mt.reference) : "—",
+                               md(c.result.case_id), md(mt.name), show_metric_value(mt),
+                               md(mt.unit), mt.reference ? show_value(*mt.reference) : "—",
                                results::to_string(mt.comparison), show_tolerance(mt.allowed()));
   if (!failing.empty())
     s += "\n### Failing metrics\n\n| case | metric | value | unit | reference | allowed |\n"
@@ -74,7 +74,7 @@ std::string markdown_page(const ReportModel& m) {
            "description |\n|---|---:|---|---:|---:|---:|---|---|---|\n";
       for (const auto& mt : r.metrics)
         s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md(mt.name),
-                         show_value(mt.value), md(mt.unit),
+                         show_metric_value(mt), md(mt.unit),
                          mt.reference ? show_value(*mt.reference) : "—", show_tolerance(mt.tol_abs),
                          show_tolerance(mt.tol_rel), results::to_string(mt.comparison),
                          verdict_word(mt.verdict()), md(mt.description));

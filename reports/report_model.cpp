@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "stats/ensemble_stats.hpp"
+
 namespace fbvv::report {
 
 std::vector<SuiteCount> count_by_suite(const ReportModel& m) {
@@ -60,6 +62,13 @@ std::string show_value(double x) {
 }
 std::string show_tolerance(double x) {
   return show(x, "%.3g");
+}
+
+std::string show_metric_value(const results::Metric& m) {
+  if (m.samples.size() < 2) return show_value(m.value);
+  const stats::Summary s = stats::summarize(m.samples);
+  return show_value(m.value) + " ± " + show_tolerance(s.ci95_half_width()) + " (95 % CI, " +
+         std::to_string(s.n) + " seeds)";
 }
 
 }  // namespace fbvv::report

@@ -49,4 +49,9 @@ MetricCount count_metrics(const results::CaseResult& r);
 std::string show_value(double x);
 std::string show_tolerance(double x);
 
+/// A metric's value as the tables show it: show_value, and for a seed ensemble (samples,
+/// docs/metrics.md) the half-width of its 95 % Student-t interval and the seed count,
+/// "0.1927 ± 0.00526 (95 % CI, 3 seeds)".
+std::string show_metric_value(const results::Metric& m);
+
 }  // namespace fbvv::report
