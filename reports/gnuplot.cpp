@@ -154,6 +154,12 @@ std::string gnuplot_script(const PlotScript& p) {
           gnuplot_string(l.title));
       continue;
     }
+    if (l.style == "errorbars") {
+      s += fmt::format("{} using 1:2:3 with yerrorlines linestyle {} title {}",
+                       gnuplot_string(l.data_file.string()), static_cast<int>(i % palette_size) + 1,
+                       gnuplot_string(l.title));
+      continue;
+    }
     const std::string style = l.style == "points"        ? "points"
                               : l.style == "linespoints" ? "linespoints"
                                                          : "lines";

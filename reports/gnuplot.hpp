@@ -24,7 +24,7 @@ struct PlotScript {
   struct Line {
     std::filesystem::path data_file;  ///< absolute; two columns x y
     std::string title;
-    std::string style;  ///< lines | points | linespoints | circles | map
+    std::string style;  ///< lines | points | linespoints | circles | map | errorbars
     /// map: half the cell size along x and y (axis units), each box centred on its row
     double half_cell_x = 0, half_cell_y = 0;
   };

@@ -28,6 +28,8 @@ LineData write_line_data(const results::Series& s, const results::PlotLine& line
   const std::size_t ic = circles ? column_index(s, line.color) : 0;
   const bool map = line.style == "map";  // a third column: the cell's value
   const std::size_t iv = map ? column_index(s, line.value) : 0;
+  const bool bars = line.style == "errorbars";  // a third column: the bar's half-length
+  const std::size_t ie = bars ? column_index(s, line.error) : 0;
   max_points = std::max<std::size_t>(max_points, 2);
 
   LineData d;
@@ -35,7 +37,7 @@ LineData write_line_data(const results::Series& s, const results::PlotLine& line
   auto drawable = [&](const std::vector<double>& row) {
     const double x = row[ix], y = row[iy];
     return std::isfinite(x) && std::isfinite(y) && (!logx || x > 0) && (!logy || y > 0) &&
-           (!map || std::isfinite(row[iv]));
+           (!map || std::isfinite(row[iv])) && (!bars || std::isfinite(row[ie]));
   };
   for (const auto& row : s.rows) d.drawable += drawable(row);
 
@@ -63,6 +65,10 @@ LineData write_line_data(const results::Series& s, const results::PlotLine& line
     if (map) {
       text += ' ';
       append(row[iv]);
+    }
+    if (bars) {
+      text += ' ';
+      append(row[ie]);
     }
     text += '\n';
     ++d.written;

@@ -1,7 +1,7 @@
 // The data of one plotted line: the x and y columns of a series, as the two-column
 // whitespace-separated file gnuplot reads (non-finite values as NaN, which gnuplot
 // treats as undefined and skips; circles add the radius and colour columns, maps the
-// value column). A line of more rows than the plot limit is
+// value column, error bars the error column). A line of more rows than the plot limit is
 // decimated so that every figure stays bounded: lines keep the minimum and the maximum
 // of each bucket of consecutive rows (peaks stay visible), points and circles every
 // k-th row; the figure states it (decimation_note).

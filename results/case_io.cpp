@@ -87,6 +87,7 @@ Json to_json(const CaseResult& r) {
       if (!l.radius.empty()) jl["radius"] = l.radius;
       if (!l.color.empty()) jl["color"] = l.color;
       if (!l.value.empty()) jl["value"] = l.value;
+      if (!l.error.empty()) jl["error"] = l.error;
       jp["lines"].push_back(std::move(jl));
     }
     j["plots"].push_back(std::move(jp));
@@ -327,7 +328,8 @@ CaseResult read_case_result(const fs::path& dir) {
       const std::string lkey = key + ".lines[" + std::to_string(l) + "]";
       const Json& jl = lines[l];
       if (!jl.is_object()) rd.fail(lkey, "expected an object, got " + StrictReader::kind(jl));
-      rd.only_keys(jl, lkey, {"series", "x", "y", "title", "style", "radius", "color", "value"});
+      rd.only_keys(jl, lkey,
+                   {"series", "x", "y", "title", "style", "radius", "color", "value", "error"});
       PlotLine line;
       line.series = rd.string(jl, lkey, "series");
       line.x = rd.string(jl, lkey, "x");
@@ -337,6 +339,7 @@ CaseResult read_case_result(const fs::path& dir) {
       if (jl.contains("radius")) line.radius = rd.string(jl, lkey, "radius");
       if (jl.contains("color")) line.color = rd.string(jl, lkey, "color");
       if (jl.contains("value")) line.value = rd.string(jl, lkey, "value");
+      if (jl.contains("error")) line.error = rd.string(jl, lkey, "error");
       plot.lines.push_back(std::move(line));
     }
     r.plots.push_back(std::move(plot));

@@ -52,11 +52,12 @@ struct Series {
 
 /// One curve of a plot: columns of a series.
 struct PlotLine {
-  std::string series;           ///< Series::name
-  std::string x;                ///< column name
-  std::string y;                ///< column name
-  std::string title;            ///< legend entry
-  std::string style = "lines";  ///< "lines" | "points" | "linespoints" | "circles" | "map"
+  std::string series;  ///< Series::name
+  std::string x;       ///< column name
+  std::string y;       ///< column name
+  std::string title;   ///< legend entry
+  /// "lines" | "points" | "linespoints" | "circles" | "map" | "errorbars"
+  std::string style = "lines";
   /// "circles" only (particle snapshots): the radius column (axis units) and an integer
   /// colour column (a group label, < 0 = none, drawn grey).
   std::string radius = {};
@@ -65,6 +66,10 @@ struct PlotLine {
   /// column, drawn as a heat map of one cell per row (x, y the cell centre) with a colour
   /// bar over [0, max value]; rows with a non-finite x, y or value are left out.
   std::string value = {};
+  /// "errorbars" only (a seed ensemble's mean with its spread): the column of the
+  /// half-length of each vertical bar, y +- error (e.g. the 95 % interval's half-width);
+  /// drawn as points joined by lines; rows with a non-finite error are left out.
+  std::string error = {};
 };
 
 /// A figure the report renders with gnuplot (PNG and SVG).

@@ -115,10 +115,10 @@ void validate_case_result(const CaseResult& r, const std::string& where) {
         violation(where, lkey + ".y",
                   "series '" + line.series + "' has no column '" + line.y + "'");
       if (line.style != "lines" && line.style != "points" && line.style != "linespoints" &&
-          line.style != "circles" && line.style != "map")
+          line.style != "circles" && line.style != "map" && line.style != "errorbars")
         violation(where, lkey + ".style",
                   "unknown style '" + line.style +
-                      "' (allowed: lines, points, linespoints, circles, map)");
+                      "' (allowed: lines, points, linespoints, circles, map, errorbars)");
       if (line.style == "circles") {
         if (!has_column(line.radius))
           violation(where, lkey + ".radius",
@@ -136,6 +136,14 @@ void validate_case_result(const CaseResult& r, const std::string& where) {
                         line.value + "')");
       } else if (!line.value.empty()) {
         violation(where, lkey + ".value", "value is for style 'map' only");
+      }
+      if (line.style == "errorbars") {
+        if (!has_column(line.error))
+          violation(where, lkey + ".error",
+                    "error bars need an error column of series '" + line.series + "' (got '" +
+                        line.error + "')");
+      } else if (!line.error.empty()) {
+        violation(where, lkey + ".error", "error is for style 'errorbars' only");
       }
     }
   }

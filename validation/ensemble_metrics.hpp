@@ -2,7 +2,8 @@
 // quantity measured once per seed becomes one metric whose value is the seed mean and
 // whose samples are the per-seed values (docs/metrics.md, "Samples"), so the report can
 // show its spread and the gate can compare ensembles (docs/gating.md, "Ensembles"); and
-// an ordering of conditions that holds only beyond the seeds' 95 % intervals.
+// an ordering of conditions that holds only beyond the seeds' 95 % intervals; and a
+// quantity over time or condition as a series drawn with its 95 % interval as error bars.
 //
 // The spread travels as the samples, not as companion metrics: standard deviation,
 // standard error and the Student-t interval follow from them (stats::summarize), and
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/error.hpp"
 #include "results/metric_builders.hpp"
 #include "results/metric_samples.hpp"
 #include "stats/ensemble_stats.hpp"
@@ -111,6 +113,50 @@ inline std::vector<results::Metric> ordering_statement(bool judged, const std::s
       paper_statement(judged, name, o.resolved, description + ", beyond the seeds' 95 % intervals"),
       results::info(name + "_on_means", o.holds ? 1.0 : 0.0, "1",
                     description + ", on the seed means alone (1 = holds)")};
+}
+
+/// A quantity of a seed ensemble over x, as a series and the plot line that draws its
+/// mean with the 95 % interval as error bars (PlotLine style "errorbars").
+struct EnsembleSeries {
+  results::Series series;
+  results::PlotLine line;
+};
+
+/// y_per_seed[k][i] is seed k's value at x[i] (every seed as long as x; a non-finite
+/// value is left out at its point). Columns: x_column, "<quantity> mean [unit]",
+/// "<quantity> ci95 [unit]" (the interval's half-width, NaN with fewer than 2 finite
+/// seeds at the point, so the point is not drawn), "<quantity> sd [unit]" and
+/// "<quantity> seeds [1]". Throws InputError for seeds of another length.
+inline EnsembleSeries ensemble_series(std::string name, const std::string& x_column,
+                                      const std::vector<double>& x, const std::string& quantity,
+                                      const std::string& unit,
+                                      const std::vector<std::vector<double>>& y_per_seed,
+                                      std::string title) {
+  EnsembleSeries e;
+  const std::string mean = quantity + " mean [" + unit + "]";
+  const std::string ci = quantity + " ci95 [" + unit + "]";
+  e.series.name = name;
+  e.series.columns = {x_column, mean, ci, quantity + " sd [" + unit + "]", quantity + " seeds [1]"};
+  for (std::size_t k = 0; k < y_per_seed.size(); ++k)
+    if (y_per_seed[k].size() != x.size())
+      throw InputError(fmt::format("ensemble series '{}': seed {} has {} values for {} points",
+                                   name, k, y_per_seed[k].size(), x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<double> at;
+    for (const auto& seed : y_per_seed) at.push_back(seed[i]);
+    const FiniteSeeds f = finite_seeds(at);
+    const stats::Summary s =
+        f.values.empty() ? stats::Summary{0, NAN, NAN, NAN, NAN, NAN} : stats::summarize(f.values);
+    e.series.rows.push_back(
+        {x[i], s.mean, s.n >= 2 ? s.ci95_half_width() : NAN, s.sd, static_cast<double>(s.n)});
+  }
+  e.line.series = std::move(name);
+  e.line.x = x_column;
+  e.line.y = mean;
+  e.line.title = std::move(title);
+  e.line.style = "errorbars";
+  e.line.error = ci;
+  return e;
 }
 
 }  // namespace fbvv::validation
