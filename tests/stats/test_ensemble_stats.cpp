@@ -14,10 +14,17 @@
 //  - TOST: a pair built so that the lower one-sided statistic equals the table's
 //    t_{0.95,8} = 1.860, so p = 0.050 (tolerance 2e-4 from the table's rounding of
 //    1.8595), and the duality with the 90 % interval of the difference;
-//  - Cohen's d of a shifted pair by hand.
+//  - Cohen's d of a shifted pair by hand;
+//  - calibration by simulation: the rate at which Welch's test rejects equal means, and
+//    TOST declares equivalence at the margin's edge, is alpha = 0.05 by definition; over
+//    20000 pairs of normal samples (fixed seed) the binomial standard error is 0.0015,
+//    so the tolerance 0.006 is four of them. (Measured: 0.0447, 0.0466 and 0.0507; the
+//    Welch-Satterthwaite degrees of freedom make the test slightly conservative for two
+//    small samples of equal spread, a known property of the approximation.)
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "common/error.hpp"
 #include "stats/ensemble_stats.hpp"
@@ -279,6 +286,35 @@ TEST(CohensD, ShiftOverPooledSd) {
   EXPECT_NEAR(cohens_d({1, 2, 3, 4, 5}, {4, 5, 6}), -2.0 / std::sqrt(2.0), 1e-14);
   EXPECT_DOUBLE_EQ(cohens_d({1, 1}, {1, 1}), 0.0);
   EXPECT_EQ(cohens_d({2, 2}, {1, 1}), INFINITY);
+}
+
+TEST(Calibration, WelchAndTostRejectAtAlphaUnderTheirNullHypotheses) {
+  std::mt19937_64 rng(20261220);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int trials = 20000;
+  int welch_rejects = 0, tost_at_edge = 0, tost_unequal_sd = 0;
+  std::vector<double> x(5), y(5), z(8);
+  for (int k = 0; k < trials; ++k) {
+    for (double& v : x) v = normal(rng);
+    for (double& v : y) v = normal(rng);
+    for (double& v : z) v = 3.0 * normal(rng);
+    welch_rejects += welch_t_test(x, y).p_two_sided < 0.05;
+    // True difference exactly at the margin (x shifted by delta = 2): H0 of TOST holds;
+    // the far bound never rejects, so the rate is that of the near one-sided test.
+    std::vector<double> shifted = x;
+    for (double& v : shifted) v += 2.0;
+    tost_at_edge += tost_equivalence(shifted, y, 2.0).equivalent();
+    // Unequal spreads and sizes (sd 3 with 8 values against sd 1 with 5: the Welch
+    // degrees of freedom at work), at the edge of a margin wide enough (5 = 4.3 se) that
+    // the far bound always rejects (TOST is conservative when the margin is within a
+    // few se).
+    std::vector<double> wide = z;
+    for (double& v : wide) v += 5.0;
+    tost_unequal_sd += tost_equivalence(wide, y, 5.0).equivalent();
+  }
+  EXPECT_NEAR(welch_rejects / double(trials), 0.05, 0.006);
+  EXPECT_NEAR(tost_at_edge / double(trials), 0.05, 0.006);
+  EXPECT_NEAR(tost_unequal_sd / double(trials), 0.05, 0.006);
 }
 
 }  // namespace
