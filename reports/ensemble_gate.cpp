@@ -45,9 +45,16 @@ EnsembleJudgement judge_ensemble(EnsembleTest test, const std::vector<double>& b
     return j;
   }
   // Candidate minus baseline, so a positive difference is an increase.
-  j.welch = stats::welch_t_test(candidate, baseline);
-  if (delta > 0) j.tost = stats::tost_equivalence(candidate, baseline, delta);
-  j.cohens_d = stats::cohens_d(candidate, baseline);
+  try {
+    j.welch = stats::welch_t_test(candidate, baseline);
+    if (delta > 0) j.tost = stats::tost_equivalence(candidate, baseline, delta);
+    j.cohens_d = stats::cohens_d(candidate, baseline);
+  } catch (const InputError& e) {  // samples beyond what a double can hold in the tests
+    j.welch.reset();
+    j.tost.reset();
+    j.reason = std::string("inconclusive: the samples cannot be compared (") + e.what() + ")";
+    return j;
+  }
   const double diff = j.welch->difference;
   const bool equivalent = j.tost && j.tost->equivalent(alpha);
   const bool different = j.welch->p_two_sided < alpha;

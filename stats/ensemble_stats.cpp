@@ -85,9 +85,14 @@ struct WelchParts {
   double difference, se, dof;
 };
 
-WelchParts welch_parts(const std::vector<double>& x, const std::vector<double>& y) {
+WelchParts welch_parts(const std::vector<double>& x, const std::vector<double>& y,
+                       const char* who) {
   const double nx = static_cast<double>(x.size()), ny = static_cast<double>(y.size());
   const double vx = variance(x) / nx, vy = variance(y) / ny;
+  if (!std::isfinite(vx) || !std::isfinite(vy) || !std::isfinite(mean(x) - mean(y)))
+    throw InputError(std::string(who) +
+                     ": the samples are too large: their variance or difference overflows a "
+                     "double");
   WelchParts w;
   w.difference = mean(x) - mean(y);
   w.se = std::sqrt(vx + vy);
@@ -186,7 +191,7 @@ EnsembleTrend ensemble_trend(const std::vector<double>& t,
 
 Welch welch_t_test(const std::vector<double>& x, const std::vector<double>& y) {
   check_two_samples(x, y, "Welch's t test");
-  const WelchParts w = welch_parts(x, y);
+  const WelchParts w = welch_parts(x, y, "Welch's t test");
   Welch r;
   r.difference = w.difference;
   r.se = w.se;
@@ -205,7 +210,7 @@ Tost tost_equivalence(const std::vector<double>& x, const std::vector<double>& y
   check_two_samples(x, y, "TOST equivalence test");
   if (!(delta > 0) || !std::isfinite(delta))
     throw InputError("TOST equivalence test: the margin delta must be finite and > 0");
-  const WelchParts w = welch_parts(x, y);
+  const WelchParts w = welch_parts(x, y, "TOST equivalence test");
   Tost r;
   r.difference = w.difference;
   r.delta = delta;
@@ -232,6 +237,8 @@ double cohens_d(const std::vector<double>& x, const std::vector<double>& y) {
   const double pooled =
       std::sqrt(((nx - 1.0) * variance(x) + (ny - 1.0) * variance(y)) / (nx + ny - 2.0));
   const double d = mean(x) - mean(y);
+  if (!std::isfinite(pooled) || !std::isfinite(d))
+    throw InputError("Cohen's d: the samples are too large: their spread overflows a double");
   if (pooled > 0) return d / pooled;
   return d == 0 ? 0.0 : std::copysign(INFINITY, d);
 }

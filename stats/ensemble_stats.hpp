@@ -15,7 +15,8 @@
 //    within +-delta (Schuirmann 1987: two one-sided Welch tests, p = the larger of the
 //    two), and Cohen's d (difference over the pooled standard deviation).
 // Student-t and normal distributions come from GSL (gsl_cdf_tdist_*, gsl_cdf_ugaussian_*).
-// Inputs must be finite; violations are fbvv::InputError naming the function.
+// Inputs must be finite (and the two-sample tests' variances and difference must not
+// overflow a double); violations are fbvv::InputError naming the function.
 #pragma once
 #include <optional>
 #include <vector>

@@ -153,6 +153,13 @@ TEST(EnsembleGate, DifferenceTestFailsASmallButSignificantChange) {
   EXPECT_THROW(judge_ensemble(EnsembleTest::exact, base, cand, 0.5), InputError);
 }
 
+TEST(EnsembleGate, SamplesBeyondADoublesRangeAreInconclusiveNotACrash) {
+  const std::vector<double> huge = {1e308, -1e308, 1e308};
+  const EnsembleJudgement j = judge_ensemble(EnsembleTest::equivalence, huge, huge, 1.0);
+  EXPECT_EQ(j.outcome, EnsembleOutcome::inconclusive);
+  EXPECT_NE(j.reason.find("overflows a double"), std::string::npos) << j.reason;
+}
+
 // --- through run_gate
 
 results::Metric noisy(const std::string& name, const std::vector<double>& seeds) {

@@ -236,6 +236,10 @@ TEST(Welch, ConstantSamplesAreAnExactComparison) {
   // One constant side: dof = n - 1 of the other.
   EXPECT_NEAR(welch_t_test({2, 2, 2}, {1, 2, 3, 4}).dof, 3.0, 1e-12);
   EXPECT_THROW(welch_t_test({1}, {1, 2}), InputError);
+  EXPECT_THROW(welch_t_test({1.7e308, -1.7e308}, {1, 2}), InputError);  // variance overflows
+  EXPECT_THROW(welch_t_test({1.7e308, 1.7e308}, {-1.7e308, -1.7e308}), InputError);
+  EXPECT_THROW(tost_equivalence({1.7e308, -1.7e308}, {1, 2}, 1.0), InputError);
+  EXPECT_THROW(cohens_d({1.7e308, -1.7e308}, {1, 2}), InputError);
   EXPECT_THROW(welch_t_test({1, 2}, {1, INFINITY}), InputError);
 }
 
