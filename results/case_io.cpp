@@ -9,6 +9,7 @@
 #include "results/atomic_dir.hpp"
 #include "results/bounded_file_read.hpp"
 #include "results/json_number.hpp"
+#include "results/metric_samples.hpp"
 #include "results/provenance_json.hpp"
 #include "results/results.hpp"
 #include "results/series_csv.hpp"
@@ -55,6 +56,7 @@ Json to_json(const CaseResult& r) {
     jm["comparison"] = to_string(m.comparison);
     jm["verdict"] = to_string(m.verdict());
     jm["description"] = m.description;
+    if (!m.samples.empty()) jm["samples"] = metric_samples_json(m.samples);
     j["metrics"].push_back(std::move(jm));
   }
   j["series"] = Json::array();
@@ -85,6 +87,7 @@ Json to_json(const CaseResult& r) {
       if (!l.radius.empty()) jl["radius"] = l.radius;
       if (!l.color.empty()) jl["color"] = l.color;
       if (!l.value.empty()) jl["value"] = l.value;
+      if (!l.error.empty()) jl["error"] = l.error;
       jp["lines"].push_back(std::move(jl));
     }
     j["plots"].push_back(std::move(jp));
@@ -193,7 +196,7 @@ Metric read_metric(const StrictReader& rd, const Json& jm, const std::string& ke
   if (!jm.is_object()) rd.fail(key, "expected an object, got " + StrictReader::kind(jm));
   rd.only_keys(jm, key,
                {"name", "value", "unit", "reference", "tol_abs", "tol_rel", "comparison", "verdict",
-                "description"});
+                "description", "samples"});
   Metric m;
   m.name = rd.string(jm, key, "name");
   m.value = rd.number(jm, key, "value");
@@ -209,6 +212,8 @@ Metric read_metric(const StrictReader& rd, const Json& jm, const std::string& ke
     rd.fail(key + ".comparison", e.what());
   }
   m.description = rd.string(jm, key, "description");
+  if (jm.contains("samples"))
+    m.samples = read_metric_samples(jm.at("samples"), rd.file(), key + ".samples", m.name);
   // The stored verdict must be the one the documented rules give: a file claiming
   // "pass" for a NaN or out-of-tolerance value is rejected, never believed.
   const std::string stored = rd.string(jm, key, "verdict");
@@ -335,7 +340,8 @@ CaseResult read_case_result(const fs::path& dir) {
       const std::string lkey = key + ".lines[" + std::to_string(l) + "]";
       const Json& jl = lines[l];
       if (!jl.is_object()) rd.fail(lkey, "expected an object, got " + StrictReader::kind(jl));
-      rd.only_keys(jl, lkey, {"series", "x", "y", "title", "style", "radius", "color", "value"});
+      rd.only_keys(jl, lkey,
+                   {"series", "x", "y", "title", "style", "radius", "color", "value", "error"});
       PlotLine line;
       line.series = rd.string(jl, lkey, "series");
       line.x = rd.string(jl, lkey, "x");
@@ -345,6 +351,7 @@ CaseResult read_case_result(const fs::path& dir) {
       if (jl.contains("radius")) line.radius = rd.string(jl, lkey, "radius");
       if (jl.contains("color")) line.color = rd.string(jl, lkey, "color");
       if (jl.contains("value")) line.value = rd.string(jl, lkey, "value");
+      if (jl.contains("error")) line.error = rd.string(jl, lkey, "error");
       plot.lines.push_back(std::move(line));
     }
     r.plots.push_back(std::move(plot));

@@ -31,6 +31,11 @@ struct Metric {
   double tol_rel = 0.0;
   Comparison comparison = Comparison::within;
   std::string description;  ///< one line: what is measured and against what
+  /// A seed ensemble's per-seed values (docs/metrics.md, "Samples"): empty for a
+  /// deterministic metric, else 2..max_metric_samples finite values that `value`
+  /// summarises (their mean, as validation/ensemble_metrics.hpp writes it). The own
+  /// check judges `value`; the gate compares the samples when a rule asks for a test.
+  std::vector<double> samples = {};
 
   /// The verdict from value, reference, tolerances and comparison.
   Verdict verdict() const;
@@ -57,11 +62,12 @@ struct Table {
 
 /// One curve of a plot: columns of a series.
 struct PlotLine {
-  std::string series;           ///< Series::name
-  std::string x;                ///< column name
-  std::string y;                ///< column name
-  std::string title;            ///< legend entry
-  std::string style = "lines";  ///< "lines" | "points" | "linespoints" | "circles" | "map"
+  std::string series;  ///< Series::name
+  std::string x;       ///< column name
+  std::string y;       ///< column name
+  std::string title;   ///< legend entry
+  /// "lines" | "points" | "linespoints" | "circles" | "map" | "errorbars"
+  std::string style = "lines";
   /// "circles" only (particle snapshots): the radius column (axis units) and an integer
   /// colour column (a group label, < 0 = none, drawn grey).
   std::string radius = {};
@@ -70,6 +76,10 @@ struct PlotLine {
   /// column, drawn as a heat map of one cell per row (x, y the cell centre) with a colour
   /// bar over [0, max value]; rows with a non-finite x, y or value are left out.
   std::string value = {};
+  /// "errorbars" only (a seed ensemble's mean with its spread): the column of the
+  /// half-length of each vertical bar, y +- error (e.g. the 95 % interval's half-width);
+  /// drawn as points joined by lines; rows with a non-finite error are left out.
+  std::string error = {};
 };
 
 /// A figure the report renders with gnuplot (PNG and SVG).
