@@ -28,6 +28,7 @@
 #include "solver/io/case_file.hpp"
 #include "solver/io/size_distribution.hpp"
 #include "validation/campaign.hpp"
+#include "validation/ensemble_metrics.hpp"
 #include "validation/reference_values.hpp"
 #include "validation/statement_metrics.hpp"
 #include "validation/vv20.hpp"
@@ -68,13 +69,6 @@ std::optional<Condition> parse_condition(const std::string& id) {
   if (pos != std::string::npos && std::sscanf(id.c_str() + pos, "-cone%d", &deg) == 1)
     c.sector_deg = deg;
   return c;
-}
-
-/// "mean of n seeds (sd x)" or "one seed", for descriptions.
-std::string seeds_text(int n, double sd) {
-  return n > 1    ? fmt::format("mean of {} seeds (sd {:.3g})", n, sd)
-         : n == 1 ? std::string("one seed")
-                  : std::string("no seed");
 }
 
 /// Mean, standard deviation and count of the finite values.
@@ -164,9 +158,10 @@ const std::vector<std::string> kRunMetrics = {"u_ms_defluidization",
 
 struct ConditionResult {
   Condition c;
-  std::map<std::string, Stat> stat;  ///< by run metric
-  double semi_analytic_ums = NAN;    ///< at the runs' mean settled voidage and height
-  double drag_scale = NAN;           ///< the runs' xi (multiplier x xi(Bo_g))
+  std::map<std::string, Stat> stat;                  ///< by run metric
+  std::map<std::string, std::vector<double>> seeds;  ///< by run metric: one value per seed
+  double semi_analytic_ums = NAN;  ///< at the runs' mean settled voidage and height
+  double drag_scale = NAN;         ///< the runs' xi (multiplier x xi(Bo_g))
 };
 
 /// The paper's reference column for a condition, or empty.
@@ -342,6 +337,7 @@ CaseResult analyse(const AnalysisInput& in) {
           x.push_back(metric_or_nan(rr, name));
       }
       cr.stat[name] = stat_of(x);
+      cr.seeds[name] = x;
     }
     cr.semi_analytic_ums = semi_analytic_ums(k, cr.stat["settled_bed_voidage"].mean,
                                              cr.stat["settled_bed_height"].mean, &cr.drag_scale);
@@ -390,11 +386,12 @@ CaseResult analyse(const AnalysisInput& in) {
     const std::string pcol = paper_column(c);
     const double pap = pcol.empty() ? NAN : paper.value(pcol, hi);
     const double e_exp = (u.mean - exp) / exp, e_pap = (u.mean - pap) / pap;
-    r.metrics.push_back(beside_paper(
-        "u_ms_" + tag, u.mean, exp, "m/s",
-        fmt::format("u_ms, defluidization branch, {} ({} without u_ms); reference: the "
-                    "experiment (S2 Table 7); paper's CFD-DEM {:.3g}",
-                    seeds_text(u.n, u.sd), u.missing, pap)));
+    r.metrics.push_back(seed_ensemble(
+        beside_paper("u_ms_" + tag, u.mean, exp, "m/s",
+                     fmt::format("u_ms, defluidization branch; reference: the experiment (S2 "
+                                 "Table 7); paper's CFD-DEM {:.3g}",
+                                 pap)),
+        cr.seeds.at("u_ms_defluidization")));
     r.metrics.push_back(results::info("u_ms_error_vs_experiment_" + tag, e_exp, "1",
                                       "(u_ms - experiment) / experiment"));
     {
@@ -404,13 +401,15 @@ CaseResult analyse(const AnalysisInput& in) {
       };
       r.metrics.push_back(results::info("vv20_comparison_error_" + tag, v.comparison_error, "m/s",
                                         "ASME V&V 20: E = S - D, u_ms against the experiment"));
-      r.metrics.push_back(results::info(
-          "vv20_u_val_" + tag, v.u_val, "m/s",
-          fmt::format("ASME V&V 20: u_val of {} contributions (u_num {}, u_input {}, u_D not "
-                      "stated)",
-                      v.contributions, shown(v.u_num), shown(v.u_input))));
-      r.metrics.push_back(results::info("vv20_within_u_val_" + tag, v.within() ? 1 : 0, "1",
-                                        "1: |E| <= u_val, the model error is not resolved"));
+      if (v.contributions > 0) {  // nothing estimated: no u_val (never a NaN metric)
+        r.metrics.push_back(results::info(
+            "vv20_u_val_" + tag, v.u_val, "m/s",
+            fmt::format("ASME V&V 20: u_val of {} contributions (u_num {}, u_input {}, u_D not "
+                        "stated)",
+                        v.contributions, shown(v.u_num), shown(v.u_input))));
+        r.metrics.push_back(results::info("vv20_within_u_val_" + tag, v.within() ? 1 : 0, "1",
+                                          "1: |E| <= u_val, the model error is not resolved"));
+      }
       vv.rows.push_back({tag, fmt::format("{:.3f}", u.mean), fmt::format("{:.2f}", exp),
                          fmt::format("{:+.3f}", v.comparison_error), shown(v.u_num),
                          shown(v.u_input), "not stated", shown(v.u_val),
@@ -421,9 +420,9 @@ CaseResult analyse(const AnalysisInput& in) {
     if (u.n > 1)
       r.metrics.push_back(
           results::info("u_ms_sd_" + tag, u.sd, "m/s", "seed standard deviation of u_ms"));
-    const Stat& up = cr.stat.at("u_ms_fluidization_peak");
-    r.metrics.push_back(results::info("u_ms_fluidization_peak_" + tag, up.mean, "m/s",
-                                      "fluidization branch: velocity of the pressure peak"));
+    r.metrics.push_back(seed_ensemble_info("u_ms_fluidization_peak_" + tag,
+                                           cr.seeds.at("u_ms_fluidization_peak"), "m/s",
+                                           "fluidization branch: velocity of the pressure peak"));
     // u_mb: the seeds whose ramp reached the bubbling threshold (docs/decisions.md, "u_mb").
     const Stat& umb = cr.stat.at("u_mb");
     r.metrics.push_back(results::info("u_mb_found_" + tag, umb.n, "1",
@@ -443,9 +442,7 @@ CaseResult analyse(const AnalysisInput& in) {
                                                           {"settled_bed_voidage", "1"},
                                                           {"packed_pressure_drop_over_weight", "1"},
                                                           {"cone_wall_load_fraction", "1"}}) {
-      const Stat& s = cr.stat.at(m);
-      r.metrics.push_back(results::info(m + "_" + tag, s.mean, unit,
-                                        fmt::format("{}: {}", m, seeds_text(s.n, s.sd))));
+      r.metrics.push_back(seed_ensemble_info(m + "_" + tag, cr.seeds.at(m), unit, m));
     }
     r.metrics.push_back(beside_paper("settled_bulk_density_vs_paper_" + tag,
                                      cr.stat.at("settled_bulk_density").mean,
