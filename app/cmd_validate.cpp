@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@ struct ValidateOptions {
   bool no_analysis = false;
   std::string write_slurm;
   int slurm_cpus = 1;
+  std::optional<int> seeds;  ///< --seeds N (absent: the tier's own)
   std::vector<std::string> cases;
 };
 
@@ -73,7 +75,8 @@ int run_validate(const ValidateOptions& o) {
   if (!fs::exists(folder / "campaign.toml"))
     throw InputError(fmt::format("validate: no campaign '{}' ({} has no campaign.toml; see --list)",
                                  o.campaign, folder.string()));
-  const auto d = validation::load_campaign(folder);
+  auto d = validation::load_campaign(folder);
+  if (o.seeds) validation::set_seed_count(d.tier(o.tier), *o.seeds);
   if (!o.write_slurm.empty()) return write_slurm(o, d);
   validation::CampaignRunOptions ro;
   ro.output = fs::path(o.output) / d.name;
@@ -157,6 +160,11 @@ CommandBody register_validate(CLI::App& app) {
                   "task succeeded) and DIR/submit.sh (submits both), and run nothing; DIR must "
                   "be new, empty or written by a previous --write-slurm")
       ->type_name("DIR");
+  sub->add_option("--seeds", opts->seeds,
+                  "run N seeds of each case (a seed ensemble): the tier's own seeds first, then "
+                  "consecutive ones after its largest (1 .. N for a tier without seeds); runs "
+                  "are <case>-s<seed>, so complete ones are reused")
+      ->type_name("N");
   sub->add_option("--slurm-cpus", opts->slurm_cpus,
                   "with --write-slurm: cores (OpenMP threads) per array task")
       ->capture_default_str();

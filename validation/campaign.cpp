@@ -70,6 +70,17 @@ const CampaignTier& CampaignDefinition::tier(const std::string& id) const {
   throw InputError(fmt::format("campaign {}: unknown tier '{}'; allowed: {}", name, id, known));
 }
 
+void set_seed_count(CampaignTier& tier, int n) {
+  if (n < 1 || n > max_seed_count)
+    throw InputError(fmt::format("--seeds {}: allowed 1 .. {} seeds per case", n, max_seed_count));
+  std::vector<std::int64_t> seeds(tier.seeds.begin(),
+                                  tier.seeds.begin() + std::min<std::size_t>(tier.seeds.size(), n));
+  std::int64_t next =
+      tier.seeds.empty() ? 1 : *std::max_element(tier.seeds.begin(), tier.seeds.end()) + 1;
+  while (static_cast<int>(seeds.size()) < n) seeds.push_back(next++);
+  tier.seeds = std::move(seeds);
+}
+
 double AnalysisInput::param(const std::string& key) const {
   const auto it = tier->params.find(key);
   if (it == tier->params.end())

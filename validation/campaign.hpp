@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "results/results.hpp"
@@ -54,6 +55,9 @@ struct CampaignDefinition {
   const CampaignTier& tier(const std::string& id) const;  ///< InputError if unknown
   /// The runs of a tier: its cases (in campaign order) times its seeds.
   std::vector<CampaignRun> runs(const CampaignTier& tier) const;
+  CampaignTier& tier(const std::string& id) {
+    return const_cast<CampaignTier&>(std::as_const(*this).tier(id));
+  }
 };
 
 /// InputError naming the allowed ids unless every id of `only_cases` is a case or a run
@@ -77,6 +81,12 @@ std::string case_text(const CampaignDefinition& d, const CampaignTier& tier, con
 /// tables on the way; InputError if a non-table value lies on the path.
 void set_dotted(io::TomlValue& doc, const std::string& dotted_key, const io::TomlValue& value,
                 const std::string& origin);
+
+/// `fbvv validate --seeds N`: the tier runs N seeds of each case. Its own seeds are
+/// kept in order (the first N of them) and extended by consecutive integers after the
+/// largest; a tier without seeds gets 1 .. N. N in [1, max_seed_count], else InputError.
+inline constexpr int max_seed_count = 1000;
+void set_seed_count(CampaignTier& tier, int n);
 
 struct AnalysisInput {
   const CampaignDefinition* campaign = nullptr;
