@@ -82,7 +82,7 @@ fbvv_library(core     DIR solver/core     DEPS fbvv_common Eigen3::Eigen fmt::fm
 fbvv_library(io       DIR solver/io solver/laws DEPS fbvv_core fbvv_contact fbvv_results fbvv_toml_input toml11::toml11)
 fbvv_library(contact  DIR solver/contact  DEPS fbvv_core)
 fbvv_library(dem      DIR solver/dem      DEPS fbvv_core fbvv_contact OpenMP::OpenMP_CXX)
-fbvv_library(analysis DIR solver/analysis DEPS fbvv_core GSL::gsl)
+fbvv_library(analysis DIR solver/analysis DEPS fbvv_core fbvv_stats GSL::gsl)
 fbvv_library(fluid    DIR solver/fluid    DEPS fbvv_core OpenMP::OpenMP_CXX)
 fbvv_library(coupling DIR solver/coupling DEPS fbvv_core fbvv_fluid fbvv_dem)
 fbvv_library(sim      DIR solver/sim      DEPS fbvv_io fbvv_dem fbvv_analysis fbvv_coupling fbvv_results)

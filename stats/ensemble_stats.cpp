@@ -143,17 +143,10 @@ double theil_sen_slope(const std::vector<double>& t, const std::vector<double>& 
   return gsl_stats_median_from_sorted_data(slopes.data(), 1, slopes.size());
 }
 
-MannKendall mann_kendall(const std::vector<double>& t, const std::vector<double>& y) {
-  check_series(t, y, "Mann-Kendall test");
-  for (std::size_t k = 1; k < t.size(); ++k)
-    if (!(t[k] > t[k - 1]))
-      throw InputError("Mann-Kendall test: the times must increase strictly (point " +
-                       std::to_string(k) + ")");
-  MannKendall r;
-  r.n = static_cast<int>(y.size());
+KendallS kendall_s_with_variance(const std::vector<double>& y) {
+  KendallS r;
   const double n = static_cast<double>(y.size());
-  const long long s = kendall_s(y);
-  r.s = static_cast<double>(s);
+  r.s = static_cast<double>(kendall_s(y));
   std::map<double, int> groups;
   for (double v : y) ++groups[v];
   double ties = 0.0;
@@ -162,6 +155,21 @@ MannKendall mann_kendall(const std::vector<double>& t, const std::vector<double>
     ties += c * (c - 1.0) * (2.0 * c + 5.0);
   }
   r.variance = (n * (n - 1.0) * (2.0 * n + 5.0) - ties) / 18.0;
+  return r;
+}
+
+MannKendall mann_kendall(const std::vector<double>& t, const std::vector<double>& y) {
+  check_series(t, y, "Mann-Kendall test");
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (!(t[k] > t[k - 1]))
+      throw InputError("Mann-Kendall test: the times must increase strictly (point " +
+                       std::to_string(k) + ")");
+  MannKendall r;
+  r.n = static_cast<int>(y.size());
+  const long long s = kendall_s(y);
+  const KendallS ks = kendall_s_with_variance(y);
+  r.s = ks.s;
+  r.variance = ks.variance;
   r.z = r.variance > 0 ? (r.s - sign(r.s)) / std::sqrt(r.variance) : 0.0;
   r.p_normal = std::min(1.0, 2.0 * gsl_cdf_ugaussian_Q(std::abs(r.z)));
   if (r.n <= mann_kendall_exact_max_n) r.p_exact = exact_mann_kendall_p(y, s);

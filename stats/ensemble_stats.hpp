@@ -52,6 +52,15 @@ bool below_beyond_intervals(const Summary& a, const Summary& b);
 /// sizes, fewer than 2 points, non-finite values or times that are all equal.
 double theil_sen_slope(const std::vector<double>& t, const std::vector<double>& y);
 
+/// Kendall's S of y in its order, and Var(S) under no trend with the tie correction
+/// (Kendall 1975): the core that mann_kendall and the autocorrelation-corrected test of
+/// solver/analysis/trend_tests share.
+struct KendallS {
+  double s = 0.0;
+  double variance = 0.0;
+};
+KendallS kendall_s_with_variance(const std::vector<double>& y);
+
 /// Largest series for which the exact permutation p of Mann-Kendall is computed (8! =
 /// 40320 orders).
 inline constexpr int mann_kendall_exact_max_n = 8;

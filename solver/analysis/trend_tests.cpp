@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "common/error.hpp"
+#include "stats/ensemble_stats.hpp"
 
 namespace fbvv::analysis {
 namespace {
@@ -24,10 +25,6 @@ void check_series(const std::vector<double>& t, const std::vector<double>& y, st
   for (std::size_t k = 0; k < y.size(); ++k)
     if (!std::isfinite(t[k]) || !std::isfinite(y[k]))
       throw InputError(std::string(who) + ": non-finite value at point " + std::to_string(k));
-}
-
-int sign(double x) {
-  return (x > 0) - (x < 0);
 }
 
 /// Mid-ranks (1-based, ties averaged).
@@ -50,14 +47,7 @@ std::vector<double> ranks(const std::vector<double>& y) {
 
 double theil_sen_slope(const std::vector<double>& t, const std::vector<double>& y) {
   check_series(t, y, 2, "Theil-Sen slope");
-  std::vector<double> slopes;
-  slopes.reserve(y.size() * (y.size() - 1) / 2);
-  for (std::size_t i = 0; i < y.size(); ++i)
-    for (std::size_t j = i + 1; j < y.size(); ++j)
-      if (t[j] != t[i]) slopes.push_back((y[j] - y[i]) / (t[j] - t[i]));
-  if (slopes.empty()) throw InputError("Theil-Sen slope: all times are equal");
-  gsl_sort(slopes.data(), 1, slopes.size());
-  return gsl_stats_median_from_sorted_data(slopes.data(), 1, slopes.size());
+  return stats::theil_sen_slope(t, y);
 }
 
 MannKendallResult mann_kendall(const std::vector<double>& t, const std::vector<double>& y,
@@ -67,19 +57,10 @@ MannKendallResult mann_kendall(const std::vector<double>& t, const std::vector<d
   const double nd = static_cast<double>(n);
   MannKendallResult r;
   r.n = static_cast<int>(n);
-  long long s = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) s += sign(y[j] - y[i]);
-  r.s = static_cast<double>(s);
-  // Var(S) with the tie correction.
-  std::map<double, int> groups;
-  for (double v : y) ++groups[v];
-  double ties = 0;
-  for (const auto& [value, count] : groups) {
-    const double c = count;
-    ties += c * (c - 1) * (2 * c + 5);
-  }
-  r.variance = (nd * (nd - 1) * (2 * nd + 5) - ties) / 18.0;
+  // S and Var(S) with the tie correction (stats/ensemble_stats.hpp).
+  const stats::KendallS ks = stats::kendall_s_with_variance(y);
+  r.s = ks.s;
+  r.variance = ks.variance;
   r.theil_sen_slope = theil_sen_slope(t, y);
   std::vector<double> detrended(n);
   for (std::size_t k = 0; k < n; ++k) detrended[k] = y[k] - r.theil_sen_slope * t[k];
@@ -115,7 +96,7 @@ MannKendallResult mann_kendall(const std::vector<double>& t, const std::vector<d
   if (!(r.variance_ratio > 0)) r.variance_ratio = 1.0;
   r.variance *= r.variance_ratio;
   const double sd = std::sqrt(r.variance);
-  r.z = sd > 0 ? (s > 0 ? (r.s - 1) / sd : s < 0 ? (r.s + 1) / sd : 0.0) : 0.0;
+  r.z = sd > 0 ? (r.s > 0 ? (r.s - 1) / sd : r.s < 0 ? (r.s + 1) / sd : 0.0) : 0.0;
   r.p_decreasing = gsl_cdf_ugaussian_P(r.z);
   r.p_increasing = gsl_cdf_ugaussian_Q(r.z);
   r.p_two_sided = std::min(1.0, 2 * std::min(r.p_decreasing, r.p_increasing));
