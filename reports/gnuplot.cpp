@@ -91,7 +91,9 @@ std::string gnuplot_script(const PlotScript& p) {
   // a key below it, so the bottom margin is sized from the number of key rows.
   std::size_t longest = 0;
   for (const auto& l : p.lines) longest = std::max(longest, l.title.size());
-  const std::size_t columns = longest > 50 ? 1 : longest > 28 ? 2 : 3;
+  // gnuplot drops to fewer columns when the entries do not fit the 960 px canvas (a
+  // 46-character title already gives one column), so the count is kept on the safe side.
+  const std::size_t columns = longest > 36 ? 1 : longest > 22 ? 2 : 3;
   const std::size_t rows = (p.lines.size() + columns - 1) / columns;
   s += fmt::format(
       "set key outside below center horizontal maxcols {} box linecolor rgb '#a0a0a0' "
