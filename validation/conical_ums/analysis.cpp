@@ -238,6 +238,14 @@ void chain_trend(const std::vector<const ConditionResult*>& chain, const std::st
              "seed, or where the noise could flip it)"));
 }
 
+/// The reference id of S2's MRE (recomputed from its own numbers) of a column key
+/// "<psd>_bo<NN>".
+std::string paper_mre_id(const std::string& key) {
+  return key.rfind("narrow", 0) == 0
+             ? std::string("mre_recomputed_narrow_bo25")
+             : fmt::format("mre_recomputed_gaussian_bo{}", std::stoi(key.substr(key.size() - 2)));
+}
+
 /// One simulated cell of Tables 7-8: u_ms over the seeds beside the experiment and S2.
 struct TableCell {
   Stat u;
@@ -295,10 +303,7 @@ results::Table tables_7_8(const std::string& name, const std::string& title,
       for (double x : v) sum += x;
       return v.empty() ? NAN : sum / v.size();
     };
-    const std::string ref_id =
-        k.rfind("narrow", 0) == 0
-            ? "mre_recomputed_narrow_bo25"
-            : fmt::format("mre_recomputed_gaussian_bo{}", std::stoi(k.substr(k.size() - 2)));
+    const std::string ref_id = paper_mre_id(k);
     mre.push_back(
         fmt::format("over {} h0; S2's {:.2f} % over 4", e_exp[k].size(), paper.value(ref_id)));
     mre.push_back(fmt::format("{:.1f} % / {:.1f} %", 100 * mean(e_exp[k]), 100 * mean(e_pap[k])));
@@ -476,10 +481,7 @@ CaseResult analyse(const AnalysisInput& in) {
     };
     const double mre = mean(col_err_exp[key]);
     const bool all_four = col_err_exp[key].size() == kHeightsMm.size();
-    std::string ref_id =
-        key.rfind("narrow", 0) == 0
-            ? "mre_recomputed_narrow_bo25"
-            : fmt::format("mre_recomputed_gaussian_bo{}", std::stoi(key.substr(key.size() - 2)));
+    const std::string ref_id = paper_mre_id(key);
     const double paper_mre = paper.value(ref_id) / 100.0;
     r.metrics.push_back(beside_paper(
         "mre_vs_experiment_" + key, mre, paper_mre, "1",
