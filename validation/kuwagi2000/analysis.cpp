@@ -26,6 +26,7 @@
 #include "results/metric_builders.hpp"
 #include "validation/campaign.hpp"
 #include "validation/ensemble_metrics.hpp"
+#include "validation/kuwagi2000/pressure_drop_windows.hpp"
 #include "validation/kuwagi2000/seed_trend.hpp"
 #include "validation/kuwagi2000/vv20_table.hpp"
 #include "validation/reference_values.hpp"
@@ -51,29 +52,6 @@ std::size_t column(const Series& s, const std::string& name) {
   for (std::size_t k = 0; k < s.columns.size(); ++k)
     if (s.columns[k] == name) return k;
   throw InputError(fmt::format("kuwagi2000: series {} has no column '{}'", s.name, name));
-}
-
-struct Window {
-  double t_mid, mean, std;
-};
-
-/// Non-overlapping windows of width w over [t0, t1] of the samples (t, y).
-std::vector<Window> windows(const Series& s, std::size_t ty, double t0, double t1, double w) {
-  std::vector<Window> out;
-  for (double a = t0; a + w <= t1 + 1e-9; a += w) {
-    double sum = 0, sq = 0;
-    int n = 0;
-    for (const auto& row : s.rows)
-      if (row[0] >= a - 1e-12 && row[0] < a + w - 1e-12) {
-        sum += row[ty];
-        sq += row[ty] * row[ty];
-        ++n;
-      }
-    if (n < 2) continue;
-    const double mean = sum / n;
-    out.push_back({a + 0.5 * w, mean, std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1)))});
-  }
-  return out;
 }
 
 /// The row of `s` whose time is closest to t.
@@ -159,51 +137,6 @@ std::vector<std::vector<double>> per_seed(std::size_t seeds, std::size_t points,
   return y;
 }
 
-/// The Delta P statistics of one run.
-struct DpRun {
-  std::vector<Window> after, all;
-  double mean_after = NAN, ref_std = NAN, t_defl = NAN;
-  bool defluidized = false;
-};
-
-DpRun dp_run(const CaseResult& run, const std::string& run_id, double t_bubbling, double ts,
-             double w) {
-  const Series& dp = series_of(run, "pressure_drop");
-  const std::size_t c = column(dp, "pressure_drop [Pa]");
-  const double t_end = dp.rows.empty() ? 0 : dp.rows.back()[0];
-  const auto before = windows(dp, c, t_bubbling, ts, w);
-  DpRun d;
-  d.after = windows(dp, c, ts, t_end, w);
-  d.all = windows(dp, c, t_bubbling, t_end, w);
-  if (d.after.size() < 4)
-    throw InputError(
-        fmt::format("kuwagi2000: case {} has {} Delta P windows after {} s; the "
-                    "trend tests need >= 4 (shorten params.window)",
-                    run_id, d.after.size(), ts));
-  double sum = 0;
-  for (const auto& x : d.after) sum += x.mean;
-  d.mean_after = sum / d.after.size();
-  if (!before.empty()) {
-    double s = 0;
-    for (const auto& x : before) s += x.std;
-    d.ref_std = s / before.size();
-  }
-  // t_defl: the start of the first window after t_s from which every later window's
-  // Delta P standard deviation stays below half the bubbling bed's (before t_s).
-  d.t_defl = t_end;
-  for (std::size_t k = 0; k < d.after.size(); ++k) {
-    bool quiet = std::isfinite(d.ref_std);
-    for (std::size_t m = k; m < d.after.size() && quiet; ++m)
-      quiet = d.after[m].std < 0.5 * d.ref_std;
-    if (quiet) {
-      d.t_defl = d.after[k].t_mid - 0.5 * w;
-      d.defluidized = true;
-      break;
-    }
-  }
-  return d;
-}
-
 /// The Fig. 4a trend metrics of one quantity (window means or standard deviations).
 void trend_metrics(std::vector<Metric>& m, bool ensemble, const std::string& stem,
                    const std::string& id, const kuwagi2000::SeedTrend& tr,
@@ -265,7 +198,7 @@ CaseResult analyse(const AnalysisInput& in) {
   for (const auto& row : series_of(first("case1"), "pressure_drop").rows)
     dp_all.rows.push_back({row[0]});
   std::vector<double> win_t;  // the window times of the figure: case1's first seed
-  std::map<std::string, std::vector<DpRun>> dp;
+  std::map<std::string, std::vector<kuwagi2000::DpRun>> dp;
   std::map<std::string, stats::Summary> t_defl;
   std::map<std::string, bool> defluidized;
   for (const auto& id : kAll) {
@@ -276,7 +209,7 @@ CaseResult analyse(const AnalysisInput& in) {
       dp_all.columns.push_back(cr.ids[s] + " [Pa]");
       for (std::size_t k = 0; k < dp_all.rows.size(); ++k)
         dp_all.rows[k].push_back(k < trace.rows.size() ? trace.rows[k][c] : NAN);
-      dp[id].push_back(dp_run(*cr.results[s], cr.ids[s], t_bubbling, ts, w));
+      dp[id].push_back(kuwagi2000::dp_run(trace, c, cr.ids[s], t_bubbling, ts, w));
     }
     const auto& d = dp[id];
     if (win_t.empty())
@@ -385,17 +318,18 @@ CaseResult analyse(const AnalysisInput& in) {
       ordered += o.holds;
       resolved += o.resolved;
     }
+    const std::map<std::string, std::string> label = {{"case1", "Case 1 (smooth)"},
+                                                      {"case2", "Case 2 (3 micro-contacts)"},
+                                                      {"case3", "Case 3 (9 micro-contacts)"}};
     if (ensemble) {
       necks.columns.clear();
       for (const auto& id : kSintering)
         neck_lines.push_back(
-            merge_into(necks, ensemble_series(id, "t [s]", t, id, "m^2", a[id],
-                                              id + ", seed mean with 95 % interval")));
+            merge_into(necks, ensemble_series(id, "t [s]", t, id, "m^2", a[id], label.at(id))));
     } else {
-      neck_lines = {
-          {"neck_area_all", "t [s]", "case1 [m^2]", "Case 1 (smooth)", "linespoints"},
-          {"neck_area_all", "t [s]", "case2 [m^2]", "Case 2 (3 micro-contacts)", "linespoints"},
-          {"neck_area_all", "t [s]", "case3 [m^2]", "Case 3 (9 micro-contacts)", "linespoints"}};
+      for (const auto& id : kSintering)
+        neck_lines.push_back(
+            {"neck_area_all", "t [s]", id + " [m^2]", label.at(id), "linespoints"});
     }
     m.push_back(results::info("neck_area_times_compared", compared, "1",
                               ensemble ? "output times after t_s with necks in all three cases "
