@@ -104,12 +104,12 @@ EnsembleOrdering all_increasing(const std::vector<std::vector<stats::Summary>>& 
 /// run's), and with several seeds `<name>_resolved`, which holds only when `resolved`.
 void statement(std::vector<Metric>& out, bool judged, bool ensemble, const std::string& name,
                bool holds, bool resolved, const std::string& description,
-               const std::string& resolved_means) {
+               const std::string& resolved_how) {
   out.push_back(paper_statement(judged, name, holds,
                                 ensemble ? description + ", on the seed means" : description));
   if (ensemble)
     out.push_back(paper_statement(judged, name + "_resolved", holds && resolved,
-                                  description + ", " + resolved_means));
+                                  description + ", " + resolved_how));
 }
 const std::string kBeyond = "beyond the seeds' 95 % intervals";
 
@@ -128,7 +128,8 @@ results::PlotLine merge_into(Series& combined, EnsembleSeries e) {
   return e.line;
 }
 
-/// y[s][k] of each seed s at the points of x (k beyond a seed's values: NaN).
+/// y[s][k] = value(s, k) for each seed s and point k (the caller gives NaN where a seed has
+/// no value).
 template <class F>
 std::vector<std::vector<double>> per_seed(std::size_t seeds, std::size_t points, F value) {
   std::vector<std::vector<double>> y(seeds, std::vector<double>(points, NAN));
