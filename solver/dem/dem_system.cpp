@@ -72,7 +72,11 @@ void DemSystem::ensure_neighbors() {
     handle_domain_exits();
     neighbors_.build(particles_, settings_.box, list_settings_);
     pair_force_.assign(neighbors_.pair_count(), PairForce{});
-    pair_acting_.assign(neighbors_.pair_count(), 0);
+    // A pair whose history carried over is flagged, so the force loop need not load
+    // the history of the others (see the flag's invariant in dem_system.hpp).
+    pair_acting_.resize(neighbors_.pair_count());
+    for (std::size_t k = 0; k < neighbors_.pair_count(); ++k)
+      pair_acting_[k] = neighbors_.state(k).active() ? 1 : 0;
     displacement_.assign(particles_.size(), Vec3::Zero());
     max_displacement2_ = 0;
     build_wall_candidates();
@@ -145,8 +149,8 @@ void DemSystem::build_wall_candidates() {
     const Wall& wall = walls_.walls[w];
     std::vector<std::uint32_t>& list = wall_candidates_[w];
     list.clear();
-    const bool moves = wall.frustum ? wall.velocity.squaredNorm() > 0
-                                    : wall.velocity.dot(wall.normal) != 0;
+    const bool moves =
+        wall.frustum ? wall.velocity.squaredNorm() > 0 : wall.velocity.dot(wall.normal) != 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double reach = p.radius[i] + wall_range_ + settings_.skin;
       if (moves || wall.distance(p.position[i], time_) < reach || walls_.state[w * n + i].active())
@@ -274,9 +278,9 @@ void DemSystem::compute_forces(const LawPair<Model>& laws, double dt) {
     const double rsum = p.radius[i] + p.radius[j];
     const double dist2 = d.squaredNorm();
     if (Unit::out_of_reach(law, dist2, rsum, state)) {
-      // The interaction just ended (the dense flag first: most listed pairs never
-      // touch, and their history is not loaded).
-      if (acting || state.active()) {
+      // The interaction just ended. Only a flagged pair can hold a force or a history
+      // (most listed pairs never touch, and their history is not loaded).
+      if (acting) {
         if (state.active()) state.reset();
         out = PairForce{};
         acting = 0;
@@ -303,7 +307,7 @@ void DemSystem::compute_forces(const LawPair<Model>& laws, double dt) {
     out.n_cross_ft = g.normal.cross(f.tangential_force);
     out.overlap = g.overlap;
     out.normal_force = f.normal_force;
-    acting = out.overlap != 0;
+    acting = out.overlap != 0 || state.active();
   }
 
   // 2. Gather per particle in a fixed order (row entries, then transposed entries),

@@ -156,7 +156,9 @@ class DemSystem {
   NeighborList neighbors_;
   NeighborListSettings list_settings_;
   std::vector<PairForce> pair_force_;
-  std::vector<std::uint8_t> pair_acting_;  ///< 1 where pair_force_[k] is non-zero (overlap != 0)
+  /// 1 where pair_force_[k] may be non-zero (overlap != 0) or the pair's history is
+  /// active(); 0 guarantees a zero force and an inactive history.
+  std::vector<std::uint8_t> pair_acting_;
   std::vector<PairForce> wall_force_;
   std::vector<Vec3> wall_load_;  ///< per wall, the sum of its wall_force_ [N]
   /// Per wall, the particles that can touch it before the next neighbour build.
