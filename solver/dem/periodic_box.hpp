@@ -21,9 +21,19 @@ struct PeriodicBox {
     for (int k = 0; k < 3; ++k)
       if (periodic[k]) {
         const double l = max[k] - min[k];
-        d[k] -= l * std::nearbyint(d[k] / l);
+        d[k] -= l * nearest_image_shift(d[k] / l);
       }
     return d;
+  }
+
+  /// nearbyint(q) (round half to even) without the library call for |q| < 1.5, where
+  /// every separation of two particles in the box lies: 0 for |q| <= 0.5, +-1 for
+  /// 0.5 < |q| < 1.5. Exactly the same value, so the same separation to the bit.
+  static double nearest_image_shift(double q) {
+    const double m = std::abs(q);
+    if (m <= 0.5) return 0.0 * q;  // nearbyint keeps the sign of zero
+    if (m < 1.5) return q > 0 ? 1.0 : -1.0;
+    return std::nearbyint(q);
   }
 
   /// Maps a position back into the box in periodic directions.

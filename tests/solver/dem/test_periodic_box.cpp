@@ -1,5 +1,12 @@
-// Unit tests: minimum-image separation and wrapping (solver/dem/periodic_box.hpp).
+// Unit tests: minimum-image separation and wrapping (solver/dem/periodic_box.hpp); the
+// minimum-image shift without the library call equals std::nearbyint (round half to
+// even) to the bit, ties and signed zeros included, so separations are unchanged.
 #include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <random>
 
 #include "solver/dem/periodic_box.hpp"
 
@@ -12,6 +19,41 @@ TEST(PeriodicBox, MinimumImage) {
   EXPECT_NEAR(d.x(), -0.1, 1e-15);
   EXPECT_NEAR(d.y(), 1.8, 1e-15);  // not periodic in y
   EXPECT_NEAR(d.z(), -0.2, 1e-15);
+}
+
+std::uint64_t bits(double x) {
+  return std::bit_cast<std::uint64_t>(x);
+}
+
+TEST(PeriodicBox, NearestImageShiftEqualsNearbyintToTheBit) {
+  const double special[] = {0.0,
+                            -0.0,
+                            0.5,
+                            -0.5,
+                            1.5,
+                            -1.5,
+                            2.5,
+                            -2.5,
+                            0.49999999999999994,
+                            0.5000000000000001,
+                            1.4999999999999998,
+                            -1.4999999999999998,
+                            1.0,
+                            -1.0,
+                            3.7,
+                            -1e300,
+                            1e-300,
+                            INFINITY,
+                            -INFINITY};
+  for (double q : special)
+    EXPECT_EQ(bits(PeriodicBox::nearest_image_shift(q)), bits(std::nearbyint(q))) << q;
+  EXPECT_TRUE(std::isnan(PeriodicBox::nearest_image_shift(NAN)));
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-4.0, 4.0);
+  for (int n = 0; n < 200000; ++n) {
+    const double q = u(rng);
+    ASSERT_EQ(bits(PeriodicBox::nearest_image_shift(q)), bits(std::nearbyint(q))) << q;
+  }
 }
 
 TEST(PeriodicBox, WrapMapsIntoBox) {
