@@ -402,30 +402,40 @@ CaseResult analyse(const AnalysisInput& in) {
   m.push_back(seed_ensemble_info("contact_points_total_control",
                                  at["control"]["contacts_total [1]"], "1",
                                  "contact points without sintering"));
-  auto S = [&](const std::string& id, const std::string& col) { return summary_of(at[id][col]); };
-  {
-    const std::string c = "contacts_total [1]";
-    const auto o = all_increasing({{S("case2", c), S("case1", c), S("case3", c)}});
-    statement(m, judged, ensemble, "contact_points_order", o.holds, o.resolved,
-              "Table 2: total contact points Case 2 < 1 < 3", kBeyond);
-  }
-  {
-    const std::string c = "physical_fraction";
-    const auto o = all_increasing({{S("case1", c), S("case2", c)}, {S("case3", c), S("case2", c)}});
-    statement(m, judged, ensemble, "physical_fraction_case2_highest", o.holds, o.resolved,
-              "Table 2: Case 2 has the largest physical-only fraction", kBeyond);
-  }
-  {
-    const std::string c = "true_agglomerates [1]";
-    const auto o = all_increasing({{S("case1", c), S("case2", c)}, {S("case1", c), S("case3", c)}});
-    statement(m, judged, ensemble, "agglomerates_case1_fewest", o.holds, o.resolved,
-              "Fig. 8a: Case 1 has the fewest agglomerates", kBeyond);
-  }
-  {
-    const std::string c = "mean_bonds_per_particle_3_100 [1]";
-    const auto o = all_increasing({{S("case1", c), S("case3", c)}, {S("case2", c), S("case3", c)}});
-    statement(m, judged, ensemble, "bonds_case3_highest", o.holds, o.resolved,
-              "Table 3: Case 3 has the most bonds per particle", kBeyond);
+  // The orderings of Table 2, Fig. 8a and Table 3: each chain of cases increasing in the
+  // column, on the seed means and beyond the seeds' 95 % intervals.
+  struct TableOrdering {
+    std::string column;
+    std::vector<std::vector<std::string>> chains;  ///< case ids, each chain increasing
+    std::string name, text;
+  };
+  const TableOrdering orderings[] = {
+      {"contacts_total [1]",
+       {{"case2", "case1", "case3"}},
+       "contact_points_order",
+       "Table 2: total contact points Case 2 < 1 < 3"},
+      {"physical_fraction",
+       {{"case1", "case2"}, {"case3", "case2"}},
+       "physical_fraction_case2_highest",
+       "Table 2: Case 2 has the largest physical-only fraction"},
+      {"true_agglomerates [1]",
+       {{"case1", "case2"}, {"case1", "case3"}},
+       "agglomerates_case1_fewest",
+       "Fig. 8a: Case 1 has the fewest agglomerates"},
+      {"mean_bonds_per_particle_3_100 [1]",
+       {{"case1", "case3"}, {"case2", "case3"}},
+       "bonds_case3_highest",
+       "Table 3: Case 3 has the most bonds per particle"},
+  };
+  for (const TableOrdering& t : orderings) {
+    std::vector<std::vector<stats::Summary>> chains;
+    for (const auto& chain : t.chains) {
+      std::vector<stats::Summary> c;
+      for (const auto& id : chain) c.push_back(summary_of(at[id][t.column]));
+      chains.push_back(std::move(c));
+    }
+    const auto o = all_increasing(chains);
+    statement(m, judged, ensemble, t.name, o.holds, o.resolved, t.text, kBeyond);
   }
   // ASME V&V 20 of the paper's numbers: only seeds give u_input, so only with seeds.
   if (ensemble) r.tables.push_back(kuwagi2000::vv20_table(vv, m));
