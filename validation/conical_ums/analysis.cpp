@@ -666,13 +666,9 @@ CaseResult analyse(const AnalysisInput& in) {
   for (int k = 0; k < 4; ++k)
     exp_s.rows.push_back({kHeightsMm[k] * 1e-3, paper.value("ums_experiment", k)});
   r.series.push_back(exp_s);
-  results::Plot ums{"ums_vs_h0",
-                    "Minimum spouting velocity vs static bed height (S2 Tables 7-8)",
-                    "h0 [m]",
-                    "u_ms [m/s]",
-                    false,
-                    false,
-                    {{"ums_experiment", "h0 [m]", "u_ms [m/s]", "experiment (S2)", "linespoints"}}};
+  // One figure per column (PSD and Bo_g): the experiment, S2's CFD-DEM, this campaign
+  // and the semi-analytic cone beside each other; all columns in one figure would be
+  // sixteen lines.
   for (const auto& key : col_order) {
     Series s{"ums_" + key,
              {"h0 [m]", "campaign CFD-DEM [m/s]", "paper CFD-DEM [m/s]", "semi-analytic [m/s]"},
@@ -681,14 +677,18 @@ CaseResult analyse(const AnalysisInput& in) {
       if (col_order[static_cast<std::size_t>(row[1])] == key)
         s.rows.push_back({row[0], row[2], row[5], row[8]});
     r.series.push_back(s);
-    ums.lines.push_back({s.name, "h0 [m]", "campaign CFD-DEM [m/s]",
-                         "this campaign, " + col_label[key], "linespoints"});
-    ums.lines.push_back(
-        {s.name, "h0 [m]", "paper CFD-DEM [m/s]", "S2 CFD-DEM, " + col_label[key], "points"});
-    ums.lines.push_back({s.name, "h0 [m]", "semi-analytic [m/s]",
-                         "semi-analytic fixed bed, " + col_label[key], "lines"});
+    r.plots.push_back(
+        {"ums_vs_h0_" + key,
+         "Minimum spouting velocity vs static bed height (S2 Tables 7-8), " + col_label[key],
+         "h0 [m]",
+         "u_ms [m/s]",
+         false,
+         false,
+         {{"ums_experiment", "h0 [m]", "u_ms [m/s]", "experiment (S2)", "linespoints"},
+          {s.name, "h0 [m]", "paper CFD-DEM [m/s]", "S2 CFD-DEM", "linespoints"},
+          {s.name, "h0 [m]", "campaign CFD-DEM [m/s]", "this campaign's CFD-DEM", "linespoints"},
+          {s.name, "h0 [m]", "semi-analytic [m/s]", "semi-analytic fixed bed", "lines"}}});
   }
-  r.plots.push_back(std::move(ums));
   for (const auto& [run_id, run] : in.runs) {
     for (const auto& s : run.series)
       if (s.name == "ramp_curve") {
