@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <sstream>
 
@@ -45,6 +46,96 @@ std::map<std::string, double> read_params(io::TableReader& t) {
   return out;
 }
 
+/// A plain name (a folder and a command-line word): letters, digits, '-' and '_',
+/// starting with a letter or a digit, at most 64 characters.
+bool plain_name(const std::string& s) {
+  if (s.empty() || s.size() > 64 || !std::isalnum(static_cast<unsigned char>(s[0]))) return false;
+  return std::all_of(s.begin(), s.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_';
+  });
+}
+
+/// InputError at `node` unless `key` is a dotted key without empty parts.
+void check_dotted_key(io::TableReader& t, const io::TomlValue& node, const std::string& full_key,
+                      const std::string& key) {
+  bool ok = !key.empty() && key.front() != '.' && key.back() != '.' &&
+            key.find("..") == std::string::npos;
+  if (!ok)
+    t.fail_at(node, full_key,
+              "'" + key + "' is not a dotted case key (e.g. \"gas.mapping\": non-empty parts)");
+}
+
+/// Overrides of a variant at `key`: a non-empty table of dotted keys.
+io::TomlValue read_variant_overrides(io::TableReader& v, const io::TomlValue& table,
+                                     const std::string& full_key) {
+  if (!table.is_table())
+    v.fail_at(table, full_key,
+              "expected a table of \"dotted.key\" = value overrides of the base case, found " +
+                  io::describe_value(table));
+  if (table.as_table().empty())
+    v.fail_at(table, full_key,
+              "is empty: give the \"dotted.key\" = value overrides the variant makes (or "
+              "remove the table)");
+  for (const auto& [k, x] : table.as_table()) check_dotted_key(v, x, full_key, k);
+  return table;
+}
+
+CampaignVariant read_variant(io::TableReader& v, const CampaignDefinition& d) {
+  CampaignVariant cv;
+  cv.id = v.required_string("id", "the variant id (`fbvv validate --variant ID`)");
+  if (!plain_name(cv.id))
+    v.fail("id", "'" + cv.id +
+                     "' is not a plain name: give letters, digits, '-' and '_', starting with a "
+                     "letter or a digit (at most 64 characters): it names the variant's folder");
+  for (const auto& other : d.variants)
+    if (other.id == cv.id) v.fail("id", "variant '" + cv.id + "' is defined twice");
+  cv.title = v.required_string("title", "one line saying what the variant changes");
+  cv.description = v.required_string(
+      "description", "which choice of the paper the variant changes and why that choice is open");
+  cv.overrides = io::TomlValue(toml::table{});
+  if (const io::TomlValue* set = v.find("set"))
+    cv.overrides = read_variant_overrides(v, *set, v.key_path("set"));
+  if (const io::TomlValue* u = v.find("unset")) {
+    if (!u->is_array() || u->as_array().empty())
+      v.fail("unset", "expected a non-empty array of dotted case keys to remove");
+    for (const auto& x : u->as_array()) {
+      if (!x.is_string())
+        v.fail_at(x, v.key_path("unset"),
+                  "expected a dotted case key (a string), found " + io::describe_value(x));
+      const std::string key = x.as_string();
+      check_dotted_key(v, x, v.key_path("unset"), key);
+      if (std::find(cv.unset.begin(), cv.unset.end(), key) != cv.unset.end())
+        v.fail_at(x, v.key_path("unset"), "'" + key + "' is listed twice");
+      if (cv.overrides.as_table().count(key))
+        v.fail_at(x, v.key_path("unset"),
+                  "'" + key + "' is both removed (unset) and set by [variant.set]: choose one");
+      cv.unset.push_back(key);
+    }
+  }
+  if (const io::TomlValue* ts = v.find("tier_set")) {
+    if (!ts->is_table() || ts->as_table().empty())
+      v.fail("tier_set",
+             "expected a non-empty table [variant.tier_set.<tier>] of per-tier overrides");
+    for (const auto& [tier, x] : ts->as_table()) {
+      const bool known = std::any_of(d.tiers.begin(), d.tiers.end(),
+                                     [&](const CampaignTier& t) { return t.id == tier; });
+      if (!known) {
+        std::string allowed;
+        for (const auto& t : d.tiers) allowed += (allowed.empty() ? "" : ", ") + t.id;
+        v.fail_at(x, v.key_path("tier_set") + "." + tier,
+                  fmt::format("'{}' is not a tier of the campaign; allowed: {}", tier, allowed));
+      }
+      cv.tier_overrides[tier] = read_variant_overrides(v, x, v.key_path("tier_set") + "." + tier);
+    }
+  }
+  if (cv.overrides.as_table().empty() && cv.unset.empty())
+    v.missing("set",
+              "the overrides of the variant: a [variant.set] table of \"dotted.key\" = value "
+              "(or `unset`, the keys it removes); a variant that changes nothing is the campaign");
+  v.finish();
+  return cv;
+}
+
 /// A case result is complete if its metrics.json reads back and was made from the
 /// same case text (its provenance carries the text's hash) by the same build (commit,
 /// "-dirty" marked), unless any build is accepted: results of other code run again.
@@ -79,6 +170,24 @@ void set_seed_count(CampaignTier& tier, int n) {
       tier.seeds.empty() ? 1 : *std::max_element(tier.seeds.begin(), tier.seeds.end()) + 1;
   while (static_cast<int>(seeds.size()) < n) seeds.push_back(next++);
   tier.seeds = std::move(seeds);
+}
+
+const CampaignVariant& CampaignDefinition::variant(const std::string& id) const {
+  for (const auto& v : variants)
+    if (v.id == id) return v;
+  std::string known;
+  for (const auto& v : variants) known += (known.empty() ? "" : ", ") + v.id;
+  throw InputError(
+      fmt::format("campaign {}: unknown variant '{}'; allowed: {}", name, id,
+                  known.empty() ? "none (the campaign defines no [[variant]])" : known));
+}
+
+std::string variant_folder(const CampaignTier& tier, const CampaignVariant* variant) {
+  return variant ? tier.id + "-variant-" + variant->id : tier.id;
+}
+
+std::string variants_comparison_folder(const CampaignTier& tier) {
+  return tier.id + "-variants";
 }
 
 double AnalysisInput::param(const std::string& key) const {
@@ -122,6 +231,10 @@ CampaignDefinition load_campaign(const fs::path& folder) {
   for (auto& t : root.table_array("tier")) {
     CampaignTier ct;
     ct.id = t.required_string("id", "the tier id (smoke, standard, full)");
+    if (ct.id.find("-variant") != std::string::npos)
+      t.fail("id", "'" + ct.id +
+                       "' contains '-variant', which names the folders of the variants "
+                       "(<tier>-variant-<id>, <tier>-variants): choose another tier id");
     ct.description = t.required_string("description", "what the tier reduces");
     ct.overrides = read_overrides(t, "set");
     ct.params = read_params(t);
@@ -162,6 +275,7 @@ CampaignDefinition load_campaign(const fs::path& folder) {
     t.finish();
     d.tiers.push_back(std::move(ct));
   }
+  for (auto& v : root.table_array("variant")) d.variants.push_back(read_variant(v, d));
   if (d.cases.empty()) root.missing("case", "at least one [[case]]");
   if (d.tiers.empty()) root.missing("tier", "at least one [[tier]]");
   root.finish();
@@ -193,6 +307,28 @@ void set_dotted(io::TomlValue& doc, const std::string& dotted_key, const io::Tom
   }
 }
 
+void unset_dotted(io::TomlValue& doc, const std::string& dotted_key, const std::string& origin) {
+  io::TomlValue* node = &doc;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = dotted_key.find('.', start);
+    const std::string part = dotted_key.substr(start, dot == std::string::npos ? dot : dot - start);
+    const bool found = !part.empty() && node->is_table() && node->as_table().count(part) == 1;
+    if (!found)
+      throw InputError(fmt::format(
+          "{}: unset key '{}' is not in the case (nothing to remove): check the key against "
+          "docs/case-format.md and the base case",
+          origin, dotted_key));
+    auto& table = node->as_table();
+    if (dot == std::string::npos) {
+      table.erase(part);
+      return;
+    }
+    node = &table.at(part);
+    start = dot + 1;
+  }
+}
+
 std::vector<CampaignRun> CampaignDefinition::runs(const CampaignTier& tier) const {
   std::vector<CampaignRun> out;
   for (const auto& c : cases) {
@@ -206,7 +342,7 @@ std::vector<CampaignRun> CampaignDefinition::runs(const CampaignTier& tier) cons
 }
 
 std::string case_text(const CampaignDefinition& d, const CampaignTier& tier, const CampaignCase& c,
-                      std::optional<std::int64_t> seed) {
+                      std::optional<std::int64_t> seed, const CampaignVariant* variant) {
   const std::string base = toml_input::read_input_file(d.base_case, "campaign base case");
   io::TomlValue doc = io::parse_toml(base, d.base_case.string());
   const std::string where = (d.folder / "campaign.toml").string();
@@ -214,13 +350,24 @@ std::string case_text(const CampaignDefinition& d, const CampaignTier& tier, con
     set_dotted(doc, k, v, where + " [tier " + tier.id + "]");
   for (const auto& [k, v] : c.overrides.as_table())
     set_dotted(doc, k, v, where + " [case " + c.id + "]");
+  // The variant after the tier and the case (its choice wins), before the seed.
+  if (variant) {
+    const std::string origin = where + " [variant " + variant->id + "]";
+    for (const auto& k : variant->unset) unset_dotted(doc, k, origin);
+    for (const auto& [k, v] : variant->overrides.as_table()) set_dotted(doc, k, v, origin);
+    if (const auto it = variant->tier_overrides.find(tier.id); it != variant->tier_overrides.end())
+      for (const auto& [k, v] : it->second.as_table())
+        set_dotted(doc, k, v, where + " [variant " + variant->id + ", tier_set." + tier.id + "]");
+  }
   const std::string run = seed ? fmt::format("{}-s{}", c.id, *seed) : c.id;
   if (seed)
     set_dotted(doc, "simulation.seed", io::TomlValue(*seed), where + " [tier " + tier.id + "]");
-  set_dotted(doc, "name", io::TomlValue(d.name + "-" + tier.id + "-" + run), where);
+  const std::string tier_name = variant ? tier.id + "-variant-" + variant->id : tier.id;
+  set_dotted(doc, "name", io::TomlValue(d.name + "-" + tier_name + "-" + run), where);
   std::ostringstream out;
   out << "# Generated by fbvv validate from " << d.base_case.string() << " with the overrides of\n"
       << "# tier '" << tier.id << "' and case '" << c.id << "'"
+      << (variant ? ", then variant '" + variant->id + "'" : std::string())
       << (seed ? fmt::format(", seed {}", *seed) : std::string()) << " (" << where << ").\n"
       << toml::format(doc);
   return out.str();
@@ -259,7 +406,9 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
   const auto analysis = registry.find(d.name);
   if (analysis == registry.end())
     throw InputError(fmt::format("campaign {}: no analysis is registered under this name", d.name));
-  const fs::path root = options.output / tier.id;
+  const CampaignVariant* variant = options.variant;
+  const std::string folder = variant_folder(tier, variant);
+  const fs::path root = options.output / folder;
   const std::vector<CampaignRun> runs = d.runs(tier);
   check_case_selection(d, tier, options.only_cases);
   const auto selected = [&](const CampaignRun& r) { return is_selected(r, options.only_cases); };
@@ -279,7 +428,7 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
   };
   std::vector<Planned> plan;
   for (const auto& run : runs) {
-    const std::string text = case_text(d, tier, *run.c, run.seed);
+    const std::string text = case_text(d, tier, *run.c, run.seed, variant);
     const fs::path file = root / (run.id + ".toml");
     // Staged and renamed: processes sharing the tier never read a half file.
     results::write_file_atomically(file, text);
@@ -287,13 +436,14 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
         {&run, io::load_case_file(file), file, root / run.id, results::sha256_hex(text)});
   }
   // The folders this process will write must be its own to replace, before any run.
-  const std::string suite = "validation/" + d.name + "/" + tier.id;
+  const std::string suite = "validation/" + d.name + "/" + folder;
   for (const auto& p : plan)
     if (selected(*p.run)) results::check_result_target(p.dir, suite, p.run->id, "validate");
   CampaignOutcome outcome;
   AnalysisInput input;
   input.campaign = &d;
   input.tier = &tier;
+  input.variant = variant;
   // The selected runs, in campaign order: the queue hands out indexes into this list,
   // the same on every process (it depends on the arguments only, not on the folders).
   std::vector<std::size_t> chosen;
@@ -310,11 +460,11 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
     if (!options.rerun && done) {
       ++outcome.cases_skipped;
       if (options.progress)
-        fmt::print(stderr, "{}{} {} [{}/{}] {}: complete, skipped\n", prefix, d.name, tier.id,
-                   k + 1, plan.size(), p.run->id);
+        fmt::print(stderr, "{}{} {} [{}/{}] {}: complete, skipped\n", prefix, d.name, folder, k + 1,
+                   plan.size(), p.run->id);
     } else {
       if (options.progress)
-        fmt::print(stderr, "{}{} {} [{}/{}] {}: {}\n", prefix, d.name, tier.id, k + 1, plan.size(),
+        fmt::print(stderr, "{}{} {} [{}/{}] {}: {}\n", prefix, d.name, folder, k + 1, plan.size(),
                    p.run->id, p.run->c->title);
       sim::RunOptions ro;
       ro.progress = options.progress;
@@ -345,7 +495,29 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
   const auto start = std::chrono::steady_clock::now();
   results::CaseResult r = analysis->second(input);
   r.suite = "validation/" + d.name;
-  r.case_id = tier.id;
+  r.case_id = folder;
+  if (variant) {
+    // Which variant it is, in the result itself: the report and the gate see its own
+    // case id, never the committed tier's.
+    const auto one_line = [](const io::TomlValue& v) {
+      std::string text = toml::format(v);
+      std::replace(text.begin(), text.end(), '\n', ' ');
+      while (!text.empty() && text.back() == ' ') text.pop_back();
+      return text;
+    };
+    std::string changes;
+    for (const auto& k : variant->unset) changes += (changes.empty() ? "" : ", ") + k + " removed";
+    for (const auto& [k, v] : variant->overrides.as_table())
+      changes += (changes.empty() ? "" : ", ") + k + " = " + one_line(v);
+    if (const auto it = variant->tier_overrides.find(tier.id); it != variant->tier_overrides.end())
+      for (const auto& [k, v] : it->second.as_table())
+        changes += (changes.empty() ? "" : ", ") + k + " = " + one_line(v) + " (this tier)";
+    r.title += ", variant " + variant->id + ": " + variant->title;
+    r.description = fmt::format(
+        "Variant '{}' of the campaign, not the committed campaign (never its baseline): {} "
+        "Changes: {}. Tier: {}",
+        variant->id, variant->description, changes, r.description);
+  }
   std::string hashes;
   for (const auto& p : plan) hashes += p.sha;
   r.provenance = results::current_provenance(results::sha256_hex(hashes), omp_get_max_threads());

@@ -39,6 +39,19 @@ struct CampaignTier {
   std::vector<std::int64_t> seeds;
 };
 
+/// A campaign variant (docs/validation.md "Variants"): one of the paper's open choices
+/// made differently, run with `fbvv validate --variant ID` into a folder of its own
+/// (variant_folder) and never the committed campaign. Its overrides apply after the
+/// tier's and the case's, before the seed: first `unset` (keys removed), then `set`,
+/// then `tier_set` of the tier being run (the same choice on a tier's own geometry).
+struct CampaignVariant {
+  std::string id, title;
+  std::string description;         ///< the paper's choice it changes, and why that is open
+  io::TomlValue overrides;         ///< [variant.set]: "dotted.key" = value
+  std::vector<std::string> unset;  ///< dotted keys removed
+  std::map<std::string, io::TomlValue> tier_overrides;  ///< [variant.tier_set.<tier>]
+};
+
 /// One run of a tier: a case, with a seed or without.
 struct CampaignRun {
   const CampaignCase* c = nullptr;
@@ -52,7 +65,10 @@ struct CampaignDefinition {
   std::filesystem::path base_case;
   std::vector<CampaignCase> cases;
   std::vector<CampaignTier> tiers;
+  std::vector<CampaignVariant> variants;
   const CampaignTier& tier(const std::string& id) const;  ///< InputError if unknown
+  /// InputError listing the campaign's variants if unknown.
+  const CampaignVariant& variant(const std::string& id) const;
   /// The runs of a tier: its cases (in campaign order) times its seeds.
   std::vector<CampaignRun> runs(const CampaignTier& tier) const;
   CampaignTier& tier(const std::string& id) {
@@ -72,10 +88,25 @@ bool is_selected(const CampaignRun& run, const std::vector<std::string>& only_ca
 CampaignDefinition load_campaign(const std::filesystem::path& folder);
 
 /// The case file of one case of one tier: the base case with the tier's, then the
-/// case's overrides applied; "name" is set to <campaign>-<tier>-<case>.
-/// With a seed, simulation.seed is set to it last.
+/// case's overrides applied, then the variant's (if any; InputError if a key it unsets
+/// is absent); "name" is set to <campaign>-<tier>-<case>, or with a variant to
+/// <campaign>-<tier>-variant-<variant>-<case>. With a seed, simulation.seed is set to
+/// it last.
 std::string case_text(const CampaignDefinition& d, const CampaignTier& tier, const CampaignCase& c,
-                      std::optional<std::int64_t> seed = std::nullopt);
+                      std::optional<std::int64_t> seed = std::nullopt,
+                      const CampaignVariant* variant = nullptr);
+
+/// The folder of a tier's runs and analysis below <output>/<campaign>/: the tier id, or
+/// "<tier>-variant-<variant>" for a variant, so a variant never mixes with the committed
+/// campaign's runs; also the campaign result's case_id.
+std::string variant_folder(const CampaignTier& tier, const CampaignVariant* variant = nullptr);
+
+/// The folder (and case_id) of the side-by-side comparison of a tier's variants
+/// (`fbvv validate --compare-variants`, validation/variant_comparison.hpp): "<tier>-variants".
+std::string variants_comparison_folder(const CampaignTier& tier);
+
+/// Removes `dotted_key` from a TOML document; InputError naming `origin` if it is absent.
+void unset_dotted(io::TomlValue& doc, const std::string& dotted_key, const std::string& origin);
 
 /// Sets `dotted_key` (e.g. "particles.random.count") in a TOML document, creating
 /// tables on the way; InputError if a non-table value lies on the path.
@@ -91,6 +122,7 @@ void set_seed_count(CampaignTier& tier, int n);
 struct AnalysisInput {
   const CampaignDefinition* campaign = nullptr;
   const CampaignTier* tier = nullptr;
+  const CampaignVariant* variant = nullptr;         ///< null: the committed campaign
   std::map<std::string, results::CaseResult> runs;  ///< by run id (= case id without seeds)
   std::map<std::string, std::filesystem::path> run_dirs;
   /// Case id -> its run ids (one per seed of the tier; the case id alone without seeds).
@@ -102,7 +134,11 @@ struct AnalysisInput {
 using AnalysisFunction = std::function<results::CaseResult(const AnalysisInput&)>;
 
 struct CampaignRunOptions {
-  std::filesystem::path output;  ///< results root: <output>/<tier>/<case>/, .../campaign/
+  /// results root: <output>/<tier>/<case>/, .../campaign/ (with a variant:
+  /// <output>/<tier>-variant-<variant>/..., variant_folder)
+  std::filesystem::path output;
+  /// Run the tier with this variant of the campaign (null: the committed campaign).
+  const CampaignVariant* variant = nullptr;
   bool progress = true;
   bool rerun = false;  ///< run every case again even if complete
   /// Run only these case ids (every seed of each) or run ids (empty: all). The analysis runs only

@@ -26,17 +26,20 @@ std::string validate_command(const CampaignDefinition& d, const CampaignTier& ti
       fmt::format("{} validate {} --tier {} --campaigns {} -o {}", shell_quote(o.fbvv_exe.string()),
                   shell_quote(d.name), shell_quote(tier.id), shell_quote(o.campaigns.string()),
                   shell_quote(o.output.string()));
+  if (!o.variant.empty()) cmd += " --variant " + shell_quote(o.variant);
   if (o.any_build) cmd += " --any-build";
   if (o.quiet) cmd += " -q";
   return cmd;
 }
 
-std::string header(const CampaignDefinition& d, const CampaignTier& tier, const std::string& what,
-                   bool sbatch) {
+std::string header(const CampaignDefinition& d, const CampaignTier& tier, const SlurmOptions& o,
+                   const std::string& what, bool sbatch) {
   return fmt::format(
-      "{}: {}\n# campaign {}, tier {} ({}).\n# Submit both jobs with submit.sh beside this file "
+      "{}: {}\n# campaign {}, tier {}{} ({}).\n# Submit both jobs with submit.sh beside this file "
       "(docs/validation.md \"Across cores and\n# machines\").{}\n",
-      slurm_marker, what, d.name, tier.id, (d.folder / "campaign.toml").string(),
+      slurm_marker, what, d.name, tier.id,
+      o.variant.empty() ? std::string() : ", variant " + o.variant,
+      (d.folder / "campaign.toml").string(),
       sbatch ? " Add your cluster's own #SBATCH lines (--partition, --account, --time)\n# "
                "below, before the first command."
              : "");
@@ -81,14 +84,15 @@ std::map<std::string, std::string> slurm_scripts(const CampaignDefinition& d,
     throw InputError(fmt::format("--slurm-cpus: {} (allowed: an integer >= 1)", o.cpus_per_task));
   const std::vector<std::string> runs = slurm_array_runs(d, tier, o.only_cases);
   const std::string logs = (o.dir / logs_folder).string();
-  const std::string job = "fbvv-" + d.name + "-" + tier.id;
+  const std::string job =
+      "fbvv-" + d.name + "-" + tier.id + (o.variant.empty() ? "" : "-variant-" + o.variant);
   std::string selection;
   for (const auto& id : o.only_cases) selection += " --case " + shell_quote(id);
   std::map<std::string, std::string> out;
 
   std::ostringstream array;
   array << "#!/bin/bash\n"
-        << header(d, tier,
+        << header(d, tier, o,
                   fmt::format("the {} run(s) of the tier as a job array, one run per task "
                               "(task k runs runs[k]).",
                               runs.size()),
@@ -111,7 +115,7 @@ std::map<std::string, std::string> slurm_scripts(const CampaignDefinition& d,
 
   std::ostringstream analysis;
   analysis << "#!/bin/bash\n"
-           << header(d, tier,
+           << header(d, tier, o,
                      "the analysis, after every array task succeeded "
                      "(--dependency=afterok); runs a run still incomplete first.",
                      true)
@@ -126,7 +130,7 @@ std::map<std::string, std::string> slurm_scripts(const CampaignDefinition& d,
 
   std::ostringstream submit;
   submit << "#!/bin/sh\n"
-         << header(d, tier, "submits array.sbatch, then analysis.sbatch to run after it.", false)
+         << header(d, tier, o, "submits array.sbatch, then analysis.sbatch to run after it.", false)
          << "set -eu\n"
          << "here=$(CDPATH= cd -- \"$(dirname -- \"$0\")\" && pwd)\n"
          << "array=$(sbatch --parsable \"$here/array.sbatch\")\n"

@@ -23,6 +23,7 @@ struct SlurmOptions {
   std::vector<std::string> only_cases;  ///< --case selection (empty: every run)
   bool rerun = false, any_build = false, quiet = false;
   int cpus_per_task = 1;  ///< each task's OpenMP threads
+  std::string variant;    ///< --variant ID passed through (empty: the committed campaign)
 };
 
 /// The marker line every written file starts its comments with.

@@ -11,12 +11,18 @@
 namespace fbvv::validation {
 
 /// 1 if the paper's statement holds. Judged (reference 1) when `judged`; otherwise
-/// reported only (a reduced tier's bed is not the paper's).
+/// reported only (a reduced tier's bed is not the paper's), still with the paper's
+/// value 1 as its reference, so that a comparison of campaign variants
+/// (variant_comparison.hpp) sees a statement that comes to hold move toward the paper.
 inline results::Metric paper_statement(bool judged, std::string name, bool holds,
                                        std::string description) {
-  if (!judged)
-    return results::info(std::move(name), holds ? 1.0 : 0.0, "1",
-                         std::move(description) + " (1 = holds; not judged in this tier)");
+  if (!judged) {
+    results::Metric m =
+        results::info(std::move(name), holds ? 1.0 : 0.0, "1",
+                      std::move(description) + " (1 = holds; not judged in this tier)");
+    m.reference = 1.0;
+    return m;
+  }
   return results::within_abs(std::move(name), holds ? 1.0 : 0.0, 1.0, 0.5, "1",
                              std::move(description) + " (1 = holds)");
 }
