@@ -2,7 +2,10 @@
 // scripts (--write-slurm writes them for the committed conical_ums smoke tier, runs
 // nothing, and refuses a folder holding a file it did not write), and MPI left alone
 // outside a tier run: under an MPI launcher's environment with an Open MPI setting that
-// makes any MPI_Init abort, --list, --write-slurm and the other commands still succeed.
+// makes any MPI_Init abort, --list, --write-slurm and the other commands still succeed;
+// campaign variants: an unknown --variant is bad input (exit 2) naming the campaign's
+// variants and creating nothing, --list shows them, --write-slurm passes --variant
+// through, and --compare-variants without the committed tier's result is bad input.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -71,6 +74,50 @@ TEST(ValidateCli, OnlyATierRunStartsMpiUnderALauncher) {
   EXPECT_NE(list.out.find("conical_ums"), std::string::npos);
   EXPECT_EQ(slurm.exit_code, 0) << slurm.err;
   EXPECT_EQ(verify.exit_code, 0) << verify.err;
+}
+
+TEST(ValidateCli, AnUnknownVariantIsBadInputAndCreatesNothing) {
+  ScratchDir tmp;
+  auto run = run_cli(
+      {FBVV_EXE, "validate", "kuwagi2000", "--tier", "smoke", "--variant", "faster", "-o", "out"},
+      tmp.path());
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("unknown variant 'faster'"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("nozzles-uniform"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("k15-catch-up"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(tmp.path() / "out")) << "an unknown variant created the results folder";
+  // Also with --write-slurm: no scripts.
+  run = run_cli({FBVV_EXE, "validate", "kuwagi2000", "--variant", "faster", "--write-slurm", "s"},
+                tmp.path());
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_FALSE(fs::exists(tmp.path() / "s"));
+  // --list shows the variants beside the tiers.
+  run = run_cli({FBVV_EXE, "validate", "--list"}, tmp.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("  variant mapping-cic: "), std::string::npos) << run.out;
+  // A known variant as a Slurm array: the tasks and the analysis run it.
+  run = run_cli({FBVV_EXE, "validate", "kuwagi2000", "--tier", "smoke", "--variant", "mapping-cic",
+                 "-o", "out", "--write-slurm", "s"},
+                tmp.path());
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("smoke-variant-mapping-cic: 4 array task(s)"), std::string::npos)
+      << run.out;
+  for (const char* name : {"array.sbatch", "analysis.sbatch"})
+    EXPECT_NE(slurp(tmp.path() / "s" / name).find("--variant 'mapping-cic'"), std::string::npos)
+        << name;
+  EXPECT_FALSE(fs::exists(tmp.path() / "out"));
+  // Nothing to compare yet: bad input, nothing written.
+  run = run_cli(
+      {FBVV_EXE, "validate", "kuwagi2000", "--tier", "smoke", "--compare-variants", "-o", "out"},
+      tmp.path());
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("no committed campaign result"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(tmp.path() / "out"));
+  // --compare-variants runs nothing, so it takes no variant.
+  run = run_cli(
+      {FBVV_EXE, "validate", "kuwagi2000", "--compare-variants", "--variant", "mapping-cic"},
+      tmp.path());
+  EXPECT_NE(run.exit_code, 0);
 }
 
 }  // namespace

@@ -87,6 +87,17 @@ const MetricMove& row(const std::vector<MetricMove>& moves, const std::string& n
   throw std::runtime_error("no row " + name);
 }
 
+TEST(VariantComparison, AStatementReportedOnlyStillCarriesThePapersValue) {
+  const Metric reported = paper_statement(false, "s", false, "d");
+  EXPECT_EQ(reported.comparison, results::Comparison::info);
+  EXPECT_EQ(reported.verdict(), results::Verdict::info);
+  ASSERT_TRUE(reported.reference);
+  EXPECT_EQ(*reported.reference, 1.0);
+  const Metric judged = paper_statement(true, "s", false, "d");
+  EXPECT_EQ(judged.verdict(), results::Verdict::fail);
+  EXPECT_EQ(*judged.reference, 1.0);
+}
+
 TEST(VariantComparison, EachMetricWithAPaperValueMovesTowardAwayOrNot) {
   const auto moves =
       compare_with_committed(committed_result(), variant_result("t-variant-v"),
