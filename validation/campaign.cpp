@@ -412,6 +412,10 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
   const std::vector<CampaignRun> runs = d.runs(tier);
   check_case_selection(d, tier, options.only_cases);
   const auto selected = [&](const CampaignRun& r) { return is_selected(r, options.only_cases); };
+  // The case texts first: an override that cannot apply (a variant unsetting a key the
+  // case lacks) is refused before anything is created.
+  std::vector<std::string> texts;
+  for (const auto& run : runs) texts.push_back(case_text(d, tier, *run.c, run.seed, variant));
   // Only now, with the arguments checked, is anything created.
   std::error_code ec;
   fs::create_directories(root, ec);
@@ -427,8 +431,9 @@ CampaignOutcome run_campaign(const CampaignDefinition& d, const std::string& tie
     std::string sha;
   };
   std::vector<Planned> plan;
-  for (const auto& run : runs) {
-    const std::string text = case_text(d, tier, *run.c, run.seed, variant);
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const CampaignRun& run = runs[k];
+    const std::string& text = texts[k];
     const fs::path file = root / (run.id + ".toml");
     // Staged and renamed: processes sharing the tier never read a half file.
     results::write_file_atomically(file, text);

@@ -6,7 +6,11 @@
 // are complete for the same case text, so an interrupted campaign resumes), then the
 // campaign's analysis, registered in C++ with FBVV_VALIDATION_CAMPAIGN, turns the runs
 // into metrics against the paper with verdicts. Several processes (the ranks of `mpirun
-// fbvv validate`) can share a tier's runs through a RunQueue (run_queue.hpp).
+// fbvv validate`) can share a tier's runs through a RunQueue (run_queue.hpp). A
+// campaign's variants ([[variant]]: one of the paper's open choices made differently)
+// run a tier with their overrides applied after the tier's and the case's, into a folder
+// of their own (<tier>-variant-<id>), never the committed campaign's
+// (variant_comparison.hpp sets them side by side).
 #pragma once
 #include <cstdint>
 #include <filesystem>

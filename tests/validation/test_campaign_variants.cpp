@@ -278,6 +278,12 @@ TEST(CampaignVariants, AVariantRunsIntoItsOwnFolderAndResumes) {
   out = run_campaign(d, "t", o);
   EXPECT_EQ(out.cases_run, 0);
   EXPECT_EQ(out.cases_skipped, 1);
+  // A variant that cannot apply to a tier (it unsets a key tier "bare" lacks) is refused
+  // before anything is created.
+  o.output = dir / "refused";
+  EXPECT_THROW(run_campaign(d, "bare", o), InputError);
+  EXPECT_FALSE(fs::exists(dir / "refused"));
+  o.output = dir / "out";
   // The committed tier beside it runs on its own, into its own folder.
   o.variant = nullptr;
   out = run_campaign(d, "t", o);
