@@ -107,6 +107,22 @@ description = "tiny"
   return load_campaign(dir);
 }
 
+TEST(Campaign, TheCaseTextDoesNotDependOnWhereTheCampaignFolderIs) {
+  // A run made from another checkout (or on another machine of an mpirun) is the same
+  // run: its case text, and so its completeness, must not name the folder.
+  const fs::path root = fs::temp_directory_path() / "fbvv-test-campaign-moved";
+  fs::remove_all(root);
+  const CampaignDefinition a = tiny_campaign(root / "one");
+  const CampaignDefinition b = tiny_campaign(root / "elsewhere" / "two");
+  for (std::size_t k = 0; k < a.cases.size(); ++k) {
+    const std::string ta = case_text(a, a.tier("t"), a.cases[k], 3);
+    EXPECT_EQ(ta, case_text(b, b.tier("t"), b.cases[k], 3));
+    EXPECT_EQ(ta.find(root.string()), std::string::npos) << ta.substr(0, 200);
+    EXPECT_NE(ta.find("tiny-test-campaign/base.toml"), std::string::npos);
+  }
+  fs::remove_all(root);
+}
+
 TEST(Campaign, SelectedCasesRunAndTheAnalysisWaitsForAll) {
   const fs::path dir = fs::temp_directory_path() / "fbvv-test-campaign-select";
   fs::remove_all(dir);
