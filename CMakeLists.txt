@@ -84,7 +84,7 @@ fbvv_library(contact  DIR solver/contact  DEPS fbvv_core)
 fbvv_library(dem      DIR solver/dem      DEPS fbvv_core fbvv_contact OpenMP::OpenMP_CXX)
 fbvv_library(analysis DIR solver/analysis DEPS fbvv_core fbvv_stats GSL::gsl)
 fbvv_library(fluid    DIR solver/fluid    DEPS fbvv_core OpenMP::OpenMP_CXX)
-fbvv_library(coupling DIR solver/coupling DEPS fbvv_core fbvv_fluid fbvv_dem)
+fbvv_library(coupling DIR solver/coupling DEPS fbvv_core fbvv_fluid fbvv_dem OpenMP::OpenMP_CXX)
 fbvv_library(sim      DIR solver/sim      DEPS fbvv_io fbvv_dem fbvv_analysis fbvv_coupling fbvv_results)
 # The contact-law units (solver/laws/): their case face is compiled with io, their
 # force-loop face inlined by dem; this target is both, for their tests.

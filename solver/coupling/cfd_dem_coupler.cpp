@@ -98,7 +98,16 @@ void CfdDemCoupler::apply_particle_forces() {
   auto& p = dem_->particles();
   balance_ = ExchangeBalance{};
   const bool resolved = settings_.pressure_force == ParticlePressureForce::resolved_gradient;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const std::size_t n = p.size();
+  drag_grid_.resize(n);
+  drag_cartesian_.resize(n);
+  pressure_grid_.resize(n);
+  // Per particle on threads (each writes its own force), then the balance sums in
+  // particle order: the same numbers for any thread count.
+  const auto np = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (np > kParallelParticles)
+  for (std::ptrdiff_t ii = 0; ii < np; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
     const SlotSums drag =
         particle_slot_force(map_, i, entries_.drag, entries_.reference_velocity, cells_);
     SlotSums pressure =
@@ -123,9 +132,14 @@ void CfdDemCoupler::apply_particle_forces() {
       pressure.grid.z() = 0;
     }
     p.external_force[i] = drag.force + pressure.force;
-    balance_.particle_drag += drag.grid;
-    balance_.particle_pressure += pressure.grid;
-    balance_.particle_drag_cartesian += drag.force;
+    drag_grid_[i] = drag.grid;
+    drag_cartesian_[i] = drag.force;
+    pressure_grid_[i] = pressure.grid;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    balance_.particle_drag += drag_grid_[i];
+    balance_.particle_pressure += pressure_grid_[i];
+    balance_.particle_drag_cartesian += drag_cartesian_[i];
   }
   balance_.gas_drag_source =
       total_gas_drag_source(drag_, fluid_volume_, cells_) * settings_.voidage.depth;

@@ -127,6 +127,9 @@ class CfdDemCoupler {
   ExchangeBalance balance_;
   CouplerTimes times_;
   std::vector<double> fluid_volume_;
+  /// Per particle, the last apply_particle_forces(): drag in the grid frame and in
+  /// Cartesian components, pressure force in the grid frame [N] (summed into balance_).
+  std::vector<Vec3> drag_grid_, drag_cartesian_, pressure_grid_;
 };
 
 }  // namespace fbvv::coupling

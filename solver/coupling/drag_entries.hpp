@@ -8,12 +8,18 @@
 //              the cell's mean particle velocity in Kuwagi's dense cells)
 // Filled by the force laws (kuwagi_particle_force.hpp, gidaspow_particle_force.hpp).
 #pragma once
+#include <cstddef>
 #include <vector>
 
 #include "solver/core/vec.hpp"
 #include "solver/coupling/particle_cell_map.hpp"
 
 namespace fbvv::coupling {
+
+/// The coupling's per-particle loops run on threads from this many particles on (below
+/// it a parallel region costs more than the work). Each particle writes only its own
+/// entries and forces, so results do not depend on it or on the thread count.
+inline constexpr std::ptrdiff_t kParallelParticles = 2000;
 
 struct DragEntries {
   std::vector<double> drag;

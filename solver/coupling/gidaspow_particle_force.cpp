@@ -10,7 +10,11 @@ void gidaspow_particle_coefficients(const ParticleCellMap& map, const VoidageFie
                                     DragEntries& out, double coarse_graining) {
   const std::size_t n = map.particle_count();
   out.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  // Per particle: each writes its own slots only, so threads give the same entries.
+  const auto np = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (np > kParallelParticles)
+  for (std::ptrdiff_t ii = 0; ii < np; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
     // A parcel: beta from the real diameter, over the parcel's volume (l^3 particles).
     const double d = 2.0 * radius[i] / coarse_graining;
     const double vp = sphere_volume(radius[i]);

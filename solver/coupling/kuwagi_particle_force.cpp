@@ -27,7 +27,11 @@ void kuwagi_particle_coefficients(const ParticleCellMap& map, const VoidageField
     }
   for (int c = 0; c < nc; ++c)
     if (wsum[c] > 0) mean[c] /= wsum[c];
-  for (std::size_t i = 0; i < n; ++i) {
+  // Per particle: each writes its own slots only, so threads give the same entries.
+  const auto np = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (np > kParallelParticles)
+  for (std::ptrdiff_t ii = 0; ii < np; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
     // A parcel of l^3 particles: the correlations take the real diameter; the dense
     // Ergun force is per volume (shared by the cell's parcels), the dilute Wen-Yu force
     // per particle (x l^3).
