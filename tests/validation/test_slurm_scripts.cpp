@@ -46,11 +46,13 @@ std::string shell(const std::string& command) {
 }
 
 struct SlurmFixture : ::testing::Test {
-  fs::path dir = fs::temp_directory_path() / "fbvv-test-slurm-scripts";
+  fs::path dir;  // a folder of its own per test: CTest runs the tests of the fixture at once
   CampaignDefinition d;
   SlurmOptions o;
   void SetUp() override {
-    fs::remove_all(dir);
+    std::string tmpl = (fs::temp_directory_path() / "fbvv-test-slurm-XXXXXX").string();
+    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
+    dir = tmpl;
     fs::create_directories(dir / "def");
     std::ofstream(dir / "def" / "base.toml") << io::testing::k2DCase;
     std::ofstream(dir / "def" / "campaign.toml") << R"(name = "slurm-test-campaign"
@@ -79,7 +81,9 @@ seeds = [5, 6]
     o.output = dir / "out";
     o.dir = dir / "slurm";
   }
-  void TearDown() override { fs::remove_all(dir); }
+  void TearDown() override {
+    if (!dir.empty()) fs::remove_all(dir);
+  }
 };
 
 TEST_F(SlurmFixture, TheArrayHasOneTaskPerRunAndTheAnalysisDependsOnIt) {
