@@ -357,7 +357,7 @@ CaseResult analyse(const AnalysisInput& in) {
   Series table{"ums_table",
                {"h0 [m]", "column [1]", "u_ms [m/s]", "u_ms sd [m/s]", "experiment [m/s]",
                 "paper CFD-DEM [m/s]", "error vs experiment [1]", "error vs paper [1]",
-                "semi-analytic [m/s]", "seeds [1]"},
+                "semi-analytic [m/s]", "seeds [1]", "u_ms ci95 [m/s]"},
                {}};
   std::map<std::string, std::vector<double>> col_err_exp, col_err_paper;
   std::map<std::string, std::string> col_label;
@@ -470,7 +470,8 @@ CaseResult analyse(const AnalysisInput& in) {
                           static_cast<double>(std::find(col_order.begin(), col_order.end(), key) -
                                               col_order.begin()),
                           u.mean, u.sd, exp, pap, e_exp, e_pap, cr.semi_analytic_ums,
-                          static_cast<double>(u.n)});
+                          static_cast<double>(u.n),
+                          u.n >= 2 ? stats::t_critical(u.n - 1) * u.se() : NAN});
   }
   // MRE per column (Tables 7-8), beside the paper's own recomputed MRE.
   for (const auto& key : col_order) {
@@ -671,12 +672,23 @@ CaseResult analyse(const AnalysisInput& in) {
   // sixteen lines.
   for (const auto& key : col_order) {
     Series s{"ums_" + key,
-             {"h0 [m]", "campaign CFD-DEM [m/s]", "paper CFD-DEM [m/s]", "semi-analytic [m/s]"},
+             {"h0 [m]", "campaign CFD-DEM [m/s]", "paper CFD-DEM [m/s]", "semi-analytic [m/s]",
+              "campaign CFD-DEM ci95 [m/s]"},
              {}};
+    bool every_point_has_seeds = true;  // error bars only where every h0 has an interval
     for (const auto& row : table.rows)
-      if (col_order[static_cast<std::size_t>(row[1])] == key)
-        s.rows.push_back({row[0], row[2], row[5], row[8]});
+      if (col_order[static_cast<std::size_t>(row[1])] == key) {
+        s.rows.push_back({row[0], row[2], row[5], row[8], row[10]});
+        every_point_has_seeds = every_point_has_seeds && std::isfinite(row[10]);
+      }
     r.series.push_back(s);
+    results::PlotLine campaign{s.name, "h0 [m]", "campaign CFD-DEM [m/s]",
+                               "this campaign's CFD-DEM", "linespoints"};
+    if (every_point_has_seeds) {
+      campaign.title += ", seed mean with 95 % interval";
+      campaign.style = "errorbars";
+      campaign.error = "campaign CFD-DEM ci95 [m/s]";
+    }
     r.plots.push_back(
         {"ums_vs_h0_" + key,
          "Minimum spouting velocity vs static bed height (S2 Tables 7-8), " + col_label[key],
@@ -686,7 +698,7 @@ CaseResult analyse(const AnalysisInput& in) {
          false,
          {{"ums_experiment", "h0 [m]", "u_ms [m/s]", "experiment (S2)", "linespoints"},
           {s.name, "h0 [m]", "paper CFD-DEM [m/s]", "S2 CFD-DEM", "linespoints"},
-          {s.name, "h0 [m]", "campaign CFD-DEM [m/s]", "this campaign's CFD-DEM", "linespoints"},
+          campaign,
           {s.name, "h0 [m]", "semi-analytic [m/s]", "semi-analytic fixed bed", "lines"}}});
   }
   for (const auto& [run_id, run] : in.runs) {
